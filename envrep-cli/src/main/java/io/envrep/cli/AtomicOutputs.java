@@ -1,0 +1,97 @@
+package io.envrep.cli;
+
+import java.io.IOException;
+import java.io.OutputStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+
+/**
+ * Writes a set of output files all or nothing: each is written to a temporary file in its target folder, and only
+ * when every one is complete are they renamed into place. On any failure the temporary files are deleted and no
+ * target is touched.
+ */
+final class AtomicOutputs {
+
+    /** Writes the content of one output. */
+    @FunctionalInterface
+    interface Content {
+        void writeTo(OutputStream out) throws IOException;
+    }
+
+    private final Map<Path, Content> outputs = new LinkedHashMap<>();
+
+    /**
+     * Adds an output.
+     *
+     * @param target  the final path
+     * @param content what to write
+     * @return this
+     */
+    AtomicOutputs add(Path target, Content content) {
+        outputs.put(target, content);
+        return this;
+    }
+
+    /**
+     * Writes every output, then renames them into place.
+     *
+     * @return the paths written, in the order added
+     * @throws CliException FAILED if any write or rename fails (nothing is left behind)
+     */
+    List<Path> commit() {
+        Map<Path, Path> temps = new LinkedHashMap<>();
+        try {
+            for (Map.Entry<Path, Content> e : outputs.entrySet()) {
+                Path target = e.getKey();
+                Path dir = target.toAbsolutePath().getParent();
+                Path temp = Files.createTempFile(dir, "." + target.getFileName(), ".tmp");
+                temps.put(target, temp);
+                try (OutputStream out = Files.newOutputStream(temp)) {
+                    e.getValue().writeTo(out);
+                }
+            }
+            List<Path> written = new ArrayList<>();
+            for (Map.Entry<Path, Path> e : temps.entrySet()) {
+                Files.move(e.getValue(), e.getKey(), StandardCopyOption.REPLACE_EXISTING,
+                        StandardCopyOption.ATOMIC_MOVE);
+                written.add(e.getKey());
+            }
+            return written;
+        } catch (IOException ex) {
+            for (Path temp : temps.values()) {
+                try {
+                    Files.deleteIfExists(temp);
+                } catch (IOException ignored) {
+                    // best effort: the original failure is what the user needs to see
+                }
+            }
+            throw new CliException(CliException.FAILED, "cannot write output: " + ex, ex);
+        }
+    }
+
+    /**
+     * Checks that a folder can take outputs, creating it (and missing parents) if needed.
+     *
+     * @param dir    the folder
+     * @param option the option that named it, for the error message
+     * @throws CliException USAGE if it exists as a non-folder or cannot be created
+     */
+    static void prepareFolder(Path dir, String option) {
+        if (Files.exists(dir) && !Files.isDirectory(dir)) {
+            throw new CliException(CliException.USAGE, option + ": " + dir + " exists and is not a folder");
+        }
+        try {
+            Files.createDirectories(dir);
+        } catch (IOException ex) {
+            throw new CliException(CliException.USAGE, option + ": cannot create folder " + dir + " (" + ex + ")");
+        }
+        if (!Files.isWritable(dir)) {
+            throw new CliException(CliException.USAGE, option + ": folder " + dir + " is not writable");
+        }
+    }
+}

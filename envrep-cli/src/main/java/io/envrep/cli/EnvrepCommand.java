@@ -1,0 +1,13 @@
+package io.envrep.cli;
+
+import picocli.CommandLine.Command;
+
+/**
+ * The top-level {@code envrep} command: it only dispatches to subcommands.
+ */
+@Command(name = "envrep", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
+        description = "Environment representations for mobile robots: occupancy grids, distance fields, "
+                + "signed distance fields and inflation.",
+        subcommands = {DemoCommand.class, picocli.CommandLine.HelpCommand.class})
+final class EnvrepCommand {
+}

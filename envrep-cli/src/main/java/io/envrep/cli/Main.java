@@ -1,0 +1,78 @@
+package io.envrep.cli;
+
+import java.io.PrintWriter;
+import java.io.UncheckedIOException;
+import picocli.CommandLine;
+
+/**
+ * Entry point of {@code java -jar envrep-cli.jar}. Exit codes: 0 done, 1 the work failed, 2 usage error, 3 bad
+ * input data. Errors are one line on stderr, {@code envrep: <input or option>: <what is wrong>}; {@code --verbose}
+ * adds the stack trace.
+ */
+public final class Main {
+
+    private Main() {
+    }
+
+    /**
+     * Runs the tool and exits with its exit code.
+     *
+     * @param args command-line arguments
+     */
+    public static void main(String[] args) {
+        System.exit(run(args, new PrintWriter(System.out, true), new PrintWriter(System.err, true)));
+    }
+
+    /**
+     * Runs the tool without exiting, for tests and embedding.
+     *
+     * @param args command-line arguments
+     * @param out  standard output
+     * @param err  standard error
+     * @return the exit code
+     */
+    public static int run(String[] args, PrintWriter out, PrintWriter err) {
+        CommandLine cmd = new CommandLine(new EnvrepCommand());
+        cmd.setOut(out);
+        cmd.setErr(err);
+        cmd.setCaseInsensitiveEnumValuesAllowed(true);
+        cmd.setParameterExceptionHandler((ex, arguments) -> {
+            err.println("envrep: " + ex.getMessage());
+            return CliException.USAGE;
+        });
+        cmd.setExecutionExceptionHandler((ex, commandLine, parseResult) -> {
+            boolean verbose = parseResult.expandedArgs().contains("--verbose");
+            int code;
+            String message;
+            if (ex instanceof CliException) {
+                code = ((CliException) ex).exitCode();
+                message = ex.getMessage();
+            } else if (ex instanceof IllegalArgumentException) {
+                code = CliException.DATA;
+                message = ex.getMessage();
+            } else if (ex instanceof UncheckedIOException || ex instanceof java.io.IOException) {
+                code = CliException.FAILED;
+                message = ex.getMessage();
+            } else {
+                code = CliException.FAILED;
+                message = ex.toString();
+            }
+            err.println("envrep: " + message);
+            if (verbose) {
+                ex.printStackTrace(err);
+            }
+            err.flush();
+            return code;
+        });
+        int code;
+        try {
+            code = cmd.execute(args);
+        } catch (OutOfMemoryError e) {
+            err.println("envrep: out of memory; give the JVM more heap (-Xmx) or use a smaller input");
+            code = CliException.FAILED;
+        }
+        out.flush();
+        err.flush();
+        return code;
+    }
+}

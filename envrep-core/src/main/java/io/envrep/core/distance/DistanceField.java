@@ -1,0 +1,128 @@
+package io.envrep.core.distance;
+
+import io.envrep.core.grid.GridGeometry;
+import java.util.Arrays;
+import java.util.Objects;
+
+/**
+ * An immutable distance field: for every cell, the distance from its centre to the centre of the nearest obstacle
+ * cell (0 on obstacle cells), under a {@link DistanceMetric}. When the grid has no obstacle at all every distance
+ * is {@code +Infinity}.
+ *
+ * <p>Storage is one {@code int} per cell: the exact squared distance in cells for {@link DistanceMetric#EUCLIDEAN},
+ * the distance in cells for the brushfire metrics. Metres are derived in double as
+ * {@code sqrt(squared) * resolution}, exactly as {@code scipy.ndimage.distance_transform_edt(...) * resolution}.
+ * Safe to query from many threads.
+ */
+public final class DistanceField {
+
+    static final int INFINITE = Integer.MAX_VALUE;
+
+    private final GridGeometry geometry;
+    private final DistanceMetric metric;
+    private final int[] values;
+
+    DistanceField(GridGeometry geometry, DistanceMetric metric, int[] values) {
+        this.geometry = geometry;
+        this.metric = metric;
+        this.values = values;
+    }
+
+    /**
+     * The frame of the field.
+     *
+     * @return the geometry
+     */
+    public GridGeometry geometry() {
+        return geometry;
+    }
+
+    /**
+     * The metric the field was computed with.
+     *
+     * @return the metric
+     */
+    public DistanceMetric metric() {
+        return metric;
+    }
+
+    /**
+     * Whether the grid had no obstacle cell, so that every distance is infinite.
+     *
+     * @return true if every distance is {@code +Infinity}
+     */
+    public boolean isInfinite() {
+        return values.length > 0 && values[0] == INFINITE;
+    }
+
+    /**
+     * The squared distance in cells, exact: an integer for every metric.
+     *
+     * @param row row index
+     * @param col column index
+     * @return the squared distance in cells, or {@code Long.MAX_VALUE} when there is no obstacle
+     * @throws IndexOutOfBoundsException if the cell is outside the grid
+     */
+    public long squaredDistanceCells(int row, int col) {
+        int v = values[geometry.index(row, col)];
+        if (v == INFINITE) {
+            return Long.MAX_VALUE;
+        }
+        return metric == DistanceMetric.EUCLIDEAN ? v : (long) v * v;
+    }
+
+    /**
+     * The distance in cells.
+     *
+     * @param row row index
+     * @param col column index
+     * @return the distance in cells, {@code +Infinity} when there is no obstacle
+     * @throws IndexOutOfBoundsException if the cell is outside the grid
+     */
+    public double distanceCells(int row, int col) {
+        return cellsOf(values[geometry.index(row, col)], metric);
+    }
+
+    /**
+     * The distance in metres, {@code distanceCells * resolution}.
+     *
+     * @param row row index
+     * @param col column index
+     * @return the distance in metres, {@code +Infinity} when there is no obstacle
+     * @throws IndexOutOfBoundsException if the cell is outside the grid
+     */
+    public double distanceMeters(int row, int col) {
+        return distanceCells(row, col) * geometry.resolution();
+    }
+
+    /**
+     * A copy of the stored values: squared cells for {@link DistanceMetric#EUCLIDEAN}, cells otherwise;
+     * {@code Integer.MAX_VALUE} for "no obstacle".
+     *
+     * @return a new row-major array
+     */
+    public int[] copyStoredValues() {
+        return values.clone();
+    }
+
+    static double cellsOf(int stored, DistanceMetric metric) {
+        if (stored == INFINITE) {
+            return Double.POSITIVE_INFINITY;
+        }
+        return metric == DistanceMetric.EUCLIDEAN ? Math.sqrt(stored) : stored;
+    }
+
+    @Override
+    public boolean equals(Object o) {
+        if (!(o instanceof DistanceField)) {
+            return false;
+        }
+        DistanceField f = (DistanceField) o;
+        return f.metric == metric && f.geometry.equals(geometry) && Arrays.equals(f.values, values);
+    }
+
+    @Override
+    public int hashCode() {
+        return Objects.hash(geometry, metric, Arrays.hashCode(values));
+    }
+}

@@ -1,0 +1,157 @@
+package io.envrep.core.distance;
+
+import io.envrep.core.grid.CellState;
+import io.envrep.core.grid.GridGeometry;
+import io.envrep.core.grid.OccupancyGrid;
+import io.envrep.core.internal.DistanceKernels;
+import java.util.Objects;
+
+/**
+ * Computes {@link DistanceField}s: the distance from every cell centre to the nearest obstacle cell centre.
+ *
+ * <p>Which cells are obstacles: {@link CellState#OCCUPIED} cells, and {@link CellState#UNKNOWN} cells when
+ * {@link Options#unknownCells()} is {@link UnknownCells#OCCUPIED} (the default). This is scipy's convention with
+ * the obstacles as the zero ("background") cells: {@code distance_transform_edt(grid != OCCUPIED)}.
+ *
+ * <p>Algorithms: {@link DistanceMetric#EUCLIDEAN} is the exact separable transform of Meijster, Roerdink and
+ * Hesselink (2000) on integer squared distances; the brushfire metrics use a two-pass raster scan. All are
+ * O(rows * cols) time; the field takes 4 bytes per cell.
+ *
+ * <p>Use the static {@link #compute(OccupancyGrid)} for the defaults, or {@link #of(Options)} for a configured
+ * instance.
+ */
+public final class DistanceTransform {
+
+    /**
+     * Options of a transform.
+     *
+     * @param metric       the distance metric
+     * @param unknownCells how unknown cells count
+     */
+    public record Options(DistanceMetric metric, UnknownCells unknownCells) {
+
+        /** Euclidean, unknown cells are obstacles. */
+        public static final Options DEFAULT = new Options(DistanceMetric.EUCLIDEAN, UnknownCells.OCCUPIED);
+
+        /**
+         * Validates the options.
+         *
+         * @throws NullPointerException if an option is null
+         */
+        public Options {
+            Objects.requireNonNull(metric, "metric");
+            Objects.requireNonNull(unknownCells, "unknownCells");
+        }
+
+        /**
+         * The default options with another metric.
+         *
+         * @param metric the metric
+         * @return the options
+         */
+        public static Options of(DistanceMetric metric) {
+            return new Options(metric, UnknownCells.OCCUPIED);
+        }
+    }
+
+    private final Options options;
+
+    private DistanceTransform(Options options) {
+        this.options = Objects.requireNonNull(options, "options");
+    }
+
+    /**
+     * A transform with the given options.
+     *
+     * @param options the options
+     * @return the transform
+     */
+    public static DistanceTransform of(Options options) {
+        return new DistanceTransform(options);
+    }
+
+    /**
+     * The exact Euclidean distance field of a grid, unknown cells counted as obstacles.
+     *
+     * @param grid the grid; not modified
+     * @return the field
+     * @throws IllegalArgumentException if the grid is too large for exact squared distances in an int
+     */
+    public static DistanceField compute(OccupancyGrid grid) {
+        return of(Options.DEFAULT).apply(grid);
+    }
+
+    /**
+     * The distance field of a grid under this transform's options.
+     *
+     * @param grid the grid; not modified
+     * @return the field
+     * @throws IllegalArgumentException if the metric is Euclidean and {@code (rows-1)^2 + (cols-1)^2} exceeds
+     *                                  {@code Integer.MAX_VALUE}
+     */
+    public DistanceField apply(OccupancyGrid grid) {
+        Objects.requireNonNull(grid, "grid");
+        GridGeometry g = grid.geometry();
+        int[] out = new int[g.cellCount()];
+        run(options.metric(), grid.codesView(), g, obstacleSeeds(options.unknownCells()), out);
+        return new DistanceField(g, options.metric(), out);
+    }
+
+    /**
+     * The options of this transform.
+     *
+     * @return the options
+     */
+    public Options options() {
+        return options;
+    }
+
+    /**
+     * Seed flags per cell code for "distance to the nearest obstacle".
+     *
+     * @param unknownCells how unknown cells count
+     * @return 256 flags indexed by unsigned code
+     */
+    static boolean[] obstacleSeeds(UnknownCells unknownCells) {
+        boolean[] seed = new boolean[256];
+        seed[CellState.OCCUPIED.code()] = true;
+        seed[CellState.UNKNOWN.code()] = unknownCells == UnknownCells.OCCUPIED;
+        return seed;
+    }
+
+    /**
+     * Runs the kernel of a metric. Package-private entry shared with the signed distance field.
+     *
+     * @param metric the metric
+     * @param codes  cell codes; not modified
+     * @param g      the frame
+     * @param seed   seed flags; not modified
+     * @param out    output; modified
+     */
+    static void run(DistanceMetric metric, byte[] codes, GridGeometry g, boolean[] seed, int[] out) {
+        switch (metric) {
+            case EUCLIDEAN:
+                requireSquaredDistancesFit(g);
+                DistanceKernels.squaredEuclidean(codes, g.rows(), g.cols(), seed, out);
+                break;
+            case MANHATTAN:
+                DistanceKernels.manhattan(codes, g.rows(), g.cols(), seed, out);
+                break;
+            case CHESSBOARD:
+                DistanceKernels.chessboard(codes, g.rows(), g.cols(), seed, out);
+                break;
+            default:
+                throw new IllegalArgumentException("unknown metric " + metric);
+        }
+    }
+
+    private static void requireSquaredDistancesFit(GridGeometry g) {
+        long r = g.rows() - 1L;
+        long c = g.cols() - 1L;
+        if (r * r + c * c > Integer.MAX_VALUE) {
+            throw new IllegalArgumentException("grid of " + g.rows() + " x " + g.cols()
+                    + " cells is too large for exact squared distances in an int: (rows-1)^2 + (cols-1)^2 must be <= "
+                    + Integer.MAX_VALUE + ", got " + (r * r + c * c));
+        }
+    }
+}

@@ -1,0 +1,210 @@
+package io.envrep.core.internal;
+
+/**
+ * Distance-transform kernels on a flat row-major grid of byte codes. A cell is a <em>seed</em> when
+ * {@code seed[code & 0xFF]} is true; every kernel writes, for every cell, a distance to the nearest seed cell
+ * centre, or {@link #NO_SEED} when the grid has no seed at all.
+ *
+ * <p>Inputs are not modified except {@code out}, which is overwritten completely. The kernels assume valid input
+ * ({@code out.length == rows * cols}, and for the Euclidean kernel {@code (rows-1)^2 + (cols-1)^2 <=
+ * Integer.MAX_VALUE}).
+ */
+public final class DistanceKernels {
+
+    /** Written to every cell when there is no seed anywhere. */
+    public static final int NO_SEED = Integer.MAX_VALUE;
+
+    private DistanceKernels() {
+    }
+
+    /**
+     * Exact squared Euclidean distance transform, in squared cells (integers), by the separable algorithm of
+     * Meijster, Roerdink and Hesselink (2000): a column pass computing the vertical distance to the nearest seed,
+     * then a row pass taking the lower envelope of parabolas with the integer separator
+     * {@code Sep(i, u) = (u^2 - i^2 + g(u)^2 - g(i)^2) div (2 (u - i))}. O(rows * cols) time; scratch of
+     * {@code 3 * cols} ints allocated once and reused for every row.
+     *
+     * @param codes cell codes, row-major; not modified
+     * @param rows  number of rows
+     * @param cols  number of columns
+     * @param seed  256 flags, indexed by unsigned code; not modified
+     * @param out   squared distances; modified (overwritten)
+     */
+    public static void squaredEuclidean(byte[] codes, int rows, int cols, boolean[] seed, int[] out) {
+        // Column pass, done row by row so both sweeps run along contiguous memory.
+        // g = rows means "no seed in this column"; g never exceeds rows, so g + 1 cannot overflow.
+        final int none = rows;
+        for (int c = 0; c < cols; c++) {
+            out[c] = seed[codes[c] & 0xFF] ? 0 : none;
+        }
+        for (int r = 1; r < rows; r++) {
+            int offset = r * cols;
+            int above = offset - cols;
+            for (int c = 0; c < cols; c++) {
+                out[offset + c] = seed[codes[offset + c] & 0xFF] ? 0 : Math.min(out[above + c] + 1, none);
+            }
+        }
+        for (int r = rows - 2; r >= 0; r--) {
+            int offset = r * cols;
+            int below = offset + cols;
+            for (int c = 0; c < cols; c++) {
+                int fromBelow = out[below + c] + 1;
+                if (fromBelow < out[offset + c]) {
+                    out[offset + c] = fromBelow;
+                }
+            }
+        }
+        if (!anyColumnHasSeed(out, cols, none)) {
+            java.util.Arrays.fill(out, NO_SEED);
+            return;
+        }
+        // Row pass: lower envelope of the parabolas (x - s)^2 + g(s)^2 over the columns s with a seed.
+        int[] g = new int[cols];
+        int[] site = new int[cols];
+        int[] start = new int[cols];
+        for (int r = 0; r < rows; r++) {
+            int offset = r * cols;
+            System.arraycopy(out, offset, g, 0, cols);
+            int k = -1;
+            for (int u = 0; u < cols; u++) {
+                int gu = g[u];
+                if (gu == none) {
+                    continue;
+                }
+                long gu2 = (long) gu * gu;
+                while (k >= 0) {
+                    int s = site[k];
+                    int t = start[k];
+                    long fs = (long) (t - s) * (t - s) + (long) g[s] * g[s];
+                    long fu = (long) (t - u) * (t - u) + gu2;
+                    if (fs > fu) {
+                        k--;
+                    } else {
+                        break;
+                    }
+                }
+                if (k < 0) {
+                    k = 0;
+                    site[0] = u;
+                    start[0] = 0;
+                } else {
+                    int s = site[k];
+                    long num = (long) u * u - (long) s * s + gu2 - (long) g[s] * g[s];
+                    long w = 1 + Math.floorDiv(num, 2L * (u - s));
+                    if (w < cols) {
+                        k++;
+                        site[k] = u;
+                        start[k] = (int) w;
+                    }
+                }
+            }
+            for (int u = cols - 1; u >= 0; u--) {
+                int s = site[k];
+                int dx = u - s;
+                out[offset + u] = dx * dx + g[s] * g[s];
+                if (u == start[k]) {
+                    k--;
+                }
+            }
+        }
+    }
+
+    /**
+     * Exact Manhattan (L1, 4-neighbour brushfire) distance in cells, by a two-pass raster scan (Rosenfeld and
+     * Pfaltz 1966). O(rows * cols); equal to a breadth-first brushfire from all seeds at once.
+     *
+     * @param codes cell codes, row-major; not modified
+     * @param rows  number of rows
+     * @param cols  number of columns
+     * @param seed  256 flags, indexed by unsigned code; not modified
+     * @param out   distances in cells; modified (overwritten)
+     */
+    public static void manhattan(byte[] codes, int rows, int cols, boolean[] seed, int[] out) {
+        twoPass(codes, rows, cols, seed, out, false);
+    }
+
+    /**
+     * Exact chessboard (L-infinity, 8-neighbour brushfire) distance in cells, by a two-pass raster scan.
+     * O(rows * cols).
+     *
+     * @param codes cell codes, row-major; not modified
+     * @param rows  number of rows
+     * @param cols  number of columns
+     * @param seed  256 flags, indexed by unsigned code; not modified
+     * @param out   distances in cells; modified (overwritten)
+     */
+    public static void chessboard(byte[] codes, int rows, int cols, boolean[] seed, int[] out) {
+        twoPass(codes, rows, cols, seed, out, true);
+    }
+
+    private static void twoPass(byte[] codes, int rows, int cols, boolean[] seed, int[] out, boolean diagonals) {
+        // "far" exceeds every real distance (at most rows + cols - 2) and far + 1 cannot overflow.
+        final int far = rows + cols;
+        for (int r = 0; r < rows; r++) {
+            int offset = r * cols;
+            int above = offset - cols;
+            for (int c = 0; c < cols; c++) {
+                int i = offset + c;
+                if (seed[codes[i] & 0xFF]) {
+                    out[i] = 0;
+                    continue;
+                }
+                int d = far;
+                if (c > 0) {
+                    d = Math.min(d, out[i - 1] + 1);
+                }
+                if (r > 0) {
+                    d = Math.min(d, out[above + c] + 1);
+                    if (diagonals) {
+                        if (c > 0) {
+                            d = Math.min(d, out[above + c - 1] + 1);
+                        }
+                        if (c + 1 < cols) {
+                            d = Math.min(d, out[above + c + 1] + 1);
+                        }
+                    }
+                }
+                out[i] = Math.min(d, far);
+            }
+        }
+        for (int r = rows - 1; r >= 0; r--) {
+            int offset = r * cols;
+            int below = offset + cols;
+            for (int c = cols - 1; c >= 0; c--) {
+                int i = offset + c;
+                int d = out[i];
+                if (d == 0) {
+                    continue;
+                }
+                if (c + 1 < cols) {
+                    d = Math.min(d, out[i + 1] + 1);
+                }
+                if (r + 1 < rows) {
+                    d = Math.min(d, out[below + c] + 1);
+                    if (diagonals) {
+                        if (c + 1 < cols) {
+                            d = Math.min(d, out[below + c + 1] + 1);
+                        }
+                        if (c > 0) {
+                            d = Math.min(d, out[below + c - 1] + 1);
+                        }
+                    }
+                }
+                out[i] = d;
+            }
+        }
+        if (out[0] >= far) {
+            java.util.Arrays.fill(out, NO_SEED);
+        }
+    }
+
+    /** After the column pass, row 0 holds a finite vertical distance in every column that has a seed. */
+    private static boolean anyColumnHasSeed(int[] vertical, int cols, int none) {
+        for (int c = 0; c < cols; c++) {
+            if (vertical[c] != none) {
+                return true;
+            }
+        }
+        return false;
+    }
+}

@@ -1,0 +1,4 @@
+/**
+ * Unexported rasterisation kernels; they assume validated input.
+ */
+package io.envrep.geometry.internal;

@@ -1,0 +1,195 @@
+package io.envrep.geometry.raster;
+
+import io.envrep.core.grid.CellState;
+import io.envrep.core.grid.GridGeometry;
+import io.envrep.core.grid.OccupancyGrid;
+import io.envrep.geometry.internal.ScanlineKernel;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.Geometry;
+import org.locationtech.jts.geom.LinearRing;
+import org.locationtech.jts.geom.Polygon;
+import org.locationtech.jts.geom.Polygonal;
+
+/**
+ * Rasterises polygonal JTS geometry (a {@link Polygon}, a {@code MultiPolygon}, or a collection of them) into an
+ * occupancy grid: the cells selected by the {@link RasterRule} become {@link CellState#OCCUPIED}.
+ *
+ * <p>Coordinates are world coordinates in metres. With a zero-yaw origin the rule is evaluated in world
+ * coordinates; with a rotated origin the rings are first rotated into the grid frame. Rings are used in the order
+ * given (nothing is normalised), as the seed does. Scanline: O(rows * (edges + log edges) + filled cells), no
+ * per-cell point-in-polygon test.
+ *
+ * <p>Use the static {@link #rasterize(Geometry, GridGeometry)} for the defaults or {@link #of(Options)}.
+ */
+public final class PolygonRasterizer {
+
+    /**
+     * Options of a rasteriser.
+     *
+     * @param rule       which cells a polygon occupies
+     * @param arithmetic how cell-centre coordinates are computed
+     */
+    public record Options(RasterRule rule, CenterArithmetic arithmetic) {
+
+        /** The CENTER rule with standard arithmetic. */
+        public static final Options DEFAULT = new Options(RasterRule.CENTER, CenterArithmetic.STANDARD);
+
+        /** The seed lab's {@code rasterize_polygons} exactly: the CENTER rule with NumPy's arange centres. */
+        public static final Options SEED = new Options(RasterRule.CENTER, CenterArithmetic.NUMPY_ARANGE);
+
+        /**
+         * Validates the options.
+         *
+         * @throws NullPointerException if an option is null
+         */
+        public Options {
+            Objects.requireNonNull(rule, "rule");
+            Objects.requireNonNull(arithmetic, "arithmetic");
+        }
+    }
+
+    private final Options options;
+
+    private PolygonRasterizer(Options options) {
+        this.options = Objects.requireNonNull(options, "options");
+    }
+
+    /**
+     * A rasteriser with the given options.
+     *
+     * @param options the options
+     * @return the rasteriser
+     */
+    public static PolygonRasterizer of(Options options) {
+        return new PolygonRasterizer(options);
+    }
+
+    /**
+     * Rasterises with the default options into a new grid (cells outside the geometry are free).
+     *
+     * @param geometry polygonal geometry in world coordinates
+     * @param grid     the frame of the result
+     * @return the grid
+     * @throws IllegalArgumentException if the geometry is empty, not polygonal, or has a non-finite coordinate
+     */
+    public static OccupancyGrid rasterize(Geometry geometry, GridGeometry grid) {
+        return of(Options.DEFAULT).apply(geometry, grid);
+    }
+
+    /**
+     * Rasterises into a new grid whose other cells are free.
+     *
+     * @param geometry polygonal geometry in world coordinates
+     * @param grid     the frame of the result
+     * @return the grid
+     * @throws IllegalArgumentException if the geometry is empty, not polygonal, or has a non-finite coordinate
+     */
+    public OccupancyGrid apply(Geometry geometry, GridGeometry grid) {
+        OccupancyGrid.Builder builder = OccupancyGrid.builder(Objects.requireNonNull(grid, "grid"));
+        applyTo(geometry, builder);
+        return builder.build();
+    }
+
+    /**
+     * Marks the geometry's cells as occupied in a grid under construction; other cells are left as they are.
+     *
+     * @param geometry polygonal geometry in world coordinates
+     * @param builder  the grid under construction; modified
+     * @throws IllegalArgumentException if the geometry is empty, not polygonal, or has a non-finite coordinate
+     */
+    public void applyTo(Geometry geometry, OccupancyGrid.Builder builder) {
+        Objects.requireNonNull(geometry, "geometry");
+        Objects.requireNonNull(builder, "builder");
+        List<Polygon> polygons = polygonsOf(geometry);
+        GridGeometry g = builder.geometry();
+        double yaw = g.origin().yaw();
+        // Zero yaw: evaluate in world coordinates (centres include the origin). Otherwise: in the grid frame.
+        double ox = yaw == 0.0 ? g.origin().x() : 0.0;
+        double oy = yaw == 0.0 ? g.origin().y() : 0.0;
+        double[] xs = centres(ox, g.resolution(), g.cols());
+        double[] ys = centres(oy, g.resolution(), g.rows());
+        byte[] codes = builder.codesView();
+        for (Polygon p : polygons) {
+            double[][] rings = new double[1 + p.getNumInteriorRing()][];
+            rings[0] = ringCoordinates(p.getExteriorRing(), g);
+            for (int h = 0; h < p.getNumInteriorRing(); h++) {
+                rings[h + 1] = ringCoordinates(p.getInteriorRingN(h), g);
+            }
+            ScanlineKernel.fillCenters(rings, g.rows(), g.cols(), xs, ys, codes, (byte) CellState.OCCUPIED.code());
+        }
+    }
+
+    /**
+     * The options of this rasteriser.
+     *
+     * @return the options
+     */
+    public Options options() {
+        return options;
+    }
+
+    private double[] centres(double origin, double resolution, int n) {
+        double[] c = new double[n];
+        if (options.arithmetic() == CenterArithmetic.NUMPY_ARANGE) {
+            double start = origin + 0.5 * resolution;
+            double step = (start + resolution) - start;
+            for (int i = 0; i < n; i++) {
+                c[i] = start + i * step;
+            }
+        } else {
+            for (int i = 0; i < n; i++) {
+                c[i] = origin + (i + 0.5) * resolution;
+            }
+        }
+        return c;
+    }
+
+    private static double[] ringCoordinates(LinearRing ring, GridGeometry g) {
+        Coordinate[] cs = ring.getCoordinates();
+        double[] xy = new double[2 * cs.length];
+        double yaw = g.origin().yaw();
+        double cos = Math.cos(yaw);
+        double sin = Math.sin(yaw);
+        for (int i = 0; i < cs.length; i++) {
+            double x = cs[i].x;
+            double y = cs[i].y;
+            if (!Double.isFinite(x) || !Double.isFinite(y)) {
+                throw new IllegalArgumentException("geometry coordinates must be finite, got (" + x + ", " + y
+                        + ") at vertex " + i + " of a ring");
+            }
+            if (yaw == 0.0) {
+                xy[2 * i] = x;
+                xy[2 * i + 1] = y;
+            } else {
+                double dx = x - g.origin().x();
+                double dy = y - g.origin().y();
+                xy[2 * i] = cos * dx + sin * dy;
+                xy[2 * i + 1] = -sin * dx + cos * dy;
+            }
+        }
+        return xy;
+    }
+
+    private static List<Polygon> polygonsOf(Geometry geometry) {
+        if (geometry.isEmpty()) {
+            throw new IllegalArgumentException("geometry must not be empty, got " + geometry.getGeometryType()
+                    + " EMPTY");
+        }
+        List<Polygon> polygons = new ArrayList<>();
+        for (int i = 0; i < geometry.getNumGeometries(); i++) {
+            Geometry part = geometry.getGeometryN(i);
+            if (part instanceof Polygon) {
+                polygons.add((Polygon) part);
+            } else if (part != geometry && part.getNumGeometries() > 0 && part instanceof Polygonal) {
+                polygons.addAll(polygonsOf(part));
+            } else {
+                throw new IllegalArgumentException("geometry must be polygonal (Polygon or MultiPolygon), got "
+                        + part.getGeometryType());
+            }
+        }
+        return polygons;
+    }
+}

@@ -1,0 +1,13 @@
+/**
+ * envrep graph: topological maps (places and connections) and routing, backed by JGraphT.
+ *
+ * <p>JGraphT's {@code Graph<Place, Connection>} is part of this module's API ({@link
+ * io.envrep.graph.topology.TopologicalMap#graph()}), so that any JGraphT algorithm runs on envrep maps: hence
+ * {@code requires transitive org.jgrapht.core}.
+ */
+module io.envrep.graph {
+    requires transitive io.envrep.core;
+    requires transitive org.jgrapht.core;
+
+    exports io.envrep.graph.topology;
+}
