@@ -8,7 +8,7 @@
  * names ({@code squaredDistanceCells}). Kernels live in the unexported {@code io.envrep.core.internal}.
  */
 module io.envrep.core {
-    requires java.desktop;
+    requires transitive java.desktop; // GridPictures returns java.awt.image.BufferedImage
 
     exports io.envrep.core.grid;
     exports io.envrep.core.distance;

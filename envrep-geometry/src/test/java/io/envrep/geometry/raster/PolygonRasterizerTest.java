@@ -1,0 +1,146 @@
+package io.envrep.geometry.raster;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.envrep.core.grid.CellState;
+import io.envrep.core.grid.GridGeometry;
+import io.envrep.core.grid.OccupancyGrid;
+import io.envrep.core.grid.Pose2D;
+import io.envrep.core.grid.WorldPoint;
+import java.util.Random;
+import org.junit.jupiter.api.Test;
+import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.GeometryFactory;
+import org.locationtech.jts.geom.LinearRing;
+import org.locationtech.jts.geom.Polygon;
+
+class PolygonRasterizerTest {
+
+    private static final GeometryFactory F = new GeometryFactory();
+
+    /** Line-for-line port of the seed's {@code point_in_polygon} (Chapter1_Lesson3.py), the per-cell oracle. */
+    static boolean seedPointInPolygon(double px, double py, Coordinate[] ring) {
+        boolean inside = false;
+        int n = ring.length;
+        for (int i = 0; i < n; i++) {
+            double x1 = ring[i].x;
+            double y1 = ring[i].y;
+            double x2 = ring[(i + 1) % n].x;
+            double y2 = ring[(i + 1) % n].y;
+            boolean cond = (y1 > py) != (y2 > py);
+            if (cond) {
+                double xInt = x1 + (py - y1) * (x2 - x1) / (y2 - y1 + 1e-15);
+                if (px <= xInt) {
+                    inside = !inside;
+                }
+            }
+        }
+        return inside;
+    }
+
+    /** A random star-shaped polygon around (cx, cy); vertices on a 0.05 lattice half the time (edges through centres). */
+    static Polygon randomPolygon(Random random, double cx, double cy, double radius, boolean lattice) {
+        int n = 3 + random.nextInt(12);
+        Coordinate[] cs = new Coordinate[n + 1];
+        for (int i = 0; i < n; i++) {
+            double a = 2 * Math.PI * (i + random.nextDouble() * 0.8) / n;
+            double r = radius * (0.2 + 0.8 * random.nextDouble());
+            double x = cx + r * Math.cos(a);
+            double y = cy + r * Math.sin(a);
+            if (lattice) {
+                x = Math.round(x / 0.025) * 0.025;
+                y = Math.round(y / 0.025) * 0.025;
+            }
+            cs[i] = new Coordinate(x, y);
+        }
+        cs[n] = cs[0];
+        return F.createPolygon(cs);
+    }
+
+    @Test
+    void center_onSeededRandomPolygons_equalsSeedPointInPolygonPerCell() {
+        Random random = new Random(20261213L);
+        for (CenterArithmetic arithmetic : CenterArithmetic.values()) {
+            PolygonRasterizer rasterizer = PolygonRasterizer.of(new PolygonRasterizer.Options(RasterRule.CENTER,
+                    arithmetic));
+            for (int k = 0; k < 60; k++) {
+                GridGeometry g = new GridGeometry(20 + random.nextInt(40), 20 + random.nextInt(40), 0.05,
+                        Pose2D.ofPosition(random.nextInt(3) * 0.5 - 0.5, random.nextInt(3) * 0.25));
+                Polygon p = randomPolygon(random, g.origin().x() + 1.0, g.origin().y() + 1.0, 1.2, k % 2 == 0);
+                OccupancyGrid grid = rasterizer.apply(p, g);
+                double[] xs = centres(arithmetic, g.origin().x(), g.resolution(), g.cols());
+                double[] ys = centres(arithmetic, g.origin().y(), g.resolution(), g.rows());
+                for (int r = 0; r < g.rows(); r++) {
+                    for (int c = 0; c < g.cols(); c++) {
+                        boolean expected = seedPointInPolygon(xs[c], ys[r], p.getExteriorRing().getCoordinates());
+                        assertEquals(expected, grid.isOccupied(r, c), arithmetic + " polygon " + k + " at (" + r
+                                + ", " + c + "): " + p);
+                    }
+                }
+            }
+        }
+    }
+
+    @Test
+    void center_polygonWithHole_leavesTheHoleFree() {
+        LinearRing shell = F.createLinearRing(new Coordinate[] {new Coordinate(0, 0), new Coordinate(1, 0),
+            new Coordinate(1, 1), new Coordinate(0, 1), new Coordinate(0, 0)});
+        LinearRing hole = F.createLinearRing(new Coordinate[] {new Coordinate(0.3, 0.3), new Coordinate(0.7, 0.3),
+            new Coordinate(0.7, 0.7), new Coordinate(0.3, 0.7), new Coordinate(0.3, 0.3)});
+        OccupancyGrid grid = PolygonRasterizer.rasterize(F.createPolygon(shell, new LinearRing[] {hole}),
+                GridGeometry.of(10, 10, 0.1));
+        // centres 0.05..0.95: the hole (0.3, 0.7) contains centres 0.35..0.65, i.e. 4 x 4 cells
+        assertEquals(100 - 16, grid.count(CellState.OCCUPIED));
+        assertTrue(!grid.isOccupied(4, 4) && grid.isOccupied(2, 2));
+    }
+
+    /** A rotated grid: each cell is occupied iff its world centre is inside the polygon (away from the boundary). */
+    @Test
+    void center_rotatedOrigin_testsWorldCentres() {
+        GridGeometry g = new GridGeometry(30, 30, 0.1, new Pose2D(2.0, 3.0, 1.0));
+        Polygon p = randomPolygon(new Random(7), 1.0, 4.5, 1.0, false);
+        OccupancyGrid grid = PolygonRasterizer.rasterize(p, g);
+        int checked = 0;
+        for (int r = 0; r < 30; r++) {
+            for (int c = 0; c < 30; c++) {
+                WorldPoint w = g.cellCenter(r, c);
+                org.locationtech.jts.geom.Point pt = F.createPoint(new Coordinate(w.x(), w.y()));
+                if (p.getBoundary().distance(pt) < 1e-9) {
+                    continue;
+                }
+                assertEquals(p.contains(pt), grid.isOccupied(r, c), "(" + r + ", " + c + ")");
+                checked++;
+            }
+        }
+        assertTrue(grid.count(CellState.OCCUPIED) > 20 && checked > 800);
+    }
+
+    @Test
+    void rasterize_emptyOrNonPolygonalOrNonFinite_isRefused() {
+        GridGeometry g = GridGeometry.of(5, 5, 0.1);
+        IllegalArgumentException empty = assertThrows(IllegalArgumentException.class,
+                () -> PolygonRasterizer.rasterize(F.createPolygon(), g));
+        assertEquals("geometry must not be empty, got Polygon EMPTY", empty.getMessage());
+        IllegalArgumentException line = assertThrows(IllegalArgumentException.class,
+                () -> PolygonRasterizer.rasterize(F.createLineString(new Coordinate[] {new Coordinate(0, 0),
+                    new Coordinate(1, 1)}), g));
+        assertTrue(line.getMessage().startsWith("geometry must be polygonal"), line.getMessage());
+        Coordinate[] nan = {new Coordinate(0, 0), new Coordinate(Double.NaN, 1), new Coordinate(1, 1),
+            new Coordinate(0, 0)};
+        IllegalArgumentException bad = assertThrows(IllegalArgumentException.class,
+                () -> PolygonRasterizer.rasterize(F.createPolygon(nan), g));
+        assertTrue(bad.getMessage().startsWith("geometry coordinates must be finite"), bad.getMessage());
+    }
+
+    private static double[] centres(CenterArithmetic arithmetic, double origin, double res, int n) {
+        double[] c = new double[n];
+        double start = origin + 0.5 * res;
+        double step = (start + res) - start;
+        for (int i = 0; i < n; i++) {
+            c[i] = arithmetic == CenterArithmetic.NUMPY_ARANGE ? start + i * step : origin + (i + 0.5) * res;
+        }
+        return c;
+    }
+}
