@@ -21,7 +21,6 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
-import java.util.Locale;
 import java.util.Map;
 import java.util.concurrent.Callable;
 import org.locationtech.jts.geom.Coordinate;
@@ -194,10 +193,5 @@ final class DemoCommand implements Callable<Integer> {
                 .fillRectangle(new Cell(90, 120), new Cell(130, 180), CellState.OCCUPIED)
                 .fillRectangle(new Cell(110, 20), new Cell(140, 45), CellState.OCCUPIED)
                 .build();
-    }
-
-    @Override
-    public String toString() {
-        return String.format(Locale.ROOT, "demo[%s, %s, %s]", scenario, metric, radius);
     }
 }

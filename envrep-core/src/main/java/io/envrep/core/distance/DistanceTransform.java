@@ -93,7 +93,8 @@ public final class DistanceTransform {
         Objects.requireNonNull(grid, "grid");
         GridGeometry g = grid.geometry();
         int[] out = new int[g.cellCount()];
-        run(options.metric(), grid.codesView(), g, obstacleSeeds(options.unknownCells()), out);
+        DistanceKernels.transform(options.metric(), grid.codesView(), g.rows(), g.cols(),
+                DistanceKernels.seedFlags(options.unknownCells(), true), out);
         return new DistanceField(g, options.metric(), out);
     }
 
@@ -104,54 +105,5 @@ public final class DistanceTransform {
      */
     public Options options() {
         return options;
-    }
-
-    /**
-     * Seed flags per cell code for "distance to the nearest obstacle".
-     *
-     * @param unknownCells how unknown cells count
-     * @return 256 flags indexed by unsigned code
-     */
-    static boolean[] obstacleSeeds(UnknownCells unknownCells) {
-        boolean[] seed = new boolean[256];
-        seed[CellState.OCCUPIED.code()] = true;
-        seed[CellState.UNKNOWN.code()] = unknownCells == UnknownCells.OCCUPIED;
-        return seed;
-    }
-
-    /**
-     * Runs the kernel of a metric. Package-private entry shared with the signed distance field.
-     *
-     * @param metric the metric
-     * @param codes  cell codes; not modified
-     * @param g      the frame
-     * @param seed   seed flags; not modified
-     * @param out    output; modified
-     */
-    static void run(DistanceMetric metric, byte[] codes, GridGeometry g, boolean[] seed, int[] out) {
-        switch (metric) {
-            case EUCLIDEAN:
-                requireSquaredDistancesFit(g);
-                DistanceKernels.squaredEuclidean(codes, g.rows(), g.cols(), seed, out);
-                break;
-            case MANHATTAN:
-                DistanceKernels.manhattan(codes, g.rows(), g.cols(), seed, out);
-                break;
-            case CHESSBOARD:
-                DistanceKernels.chessboard(codes, g.rows(), g.cols(), seed, out);
-                break;
-            default:
-                throw new IllegalArgumentException("unknown metric " + metric);
-        }
-    }
-
-    private static void requireSquaredDistancesFit(GridGeometry g) {
-        long r = g.rows() - 1L;
-        long c = g.cols() - 1L;
-        if (r * r + c * c > Integer.MAX_VALUE) {
-            throw new IllegalArgumentException("grid of " + g.rows() + " x " + g.cols()
-                    + " cells is too large for exact squared distances in an int: (rows-1)^2 + (cols-1)^2 must be <= "
-                    + Integer.MAX_VALUE + ", got " + (r * r + c * c));
-        }
     }
 }

@@ -1,5 +1,9 @@
 package io.envrep.core.internal;
 
+import io.envrep.core.distance.DistanceMetric;
+import io.envrep.core.distance.UnknownCells;
+import io.envrep.core.grid.CellState;
+
 /**
  * Distance-transform kernels on a flat row-major grid of byte codes. A cell is a <em>seed</em> when
  * {@code seed[code & 0xFF]} is true; every kernel writes, for every cell, a distance to the nearest seed cell
@@ -15,6 +19,57 @@ public final class DistanceKernels {
     public static final int NO_SEED = Integer.MAX_VALUE;
 
     private DistanceKernels() {
+    }
+
+    /**
+     * Seed flags per cell code: the obstacle cells ({@code obstacles == true}: occupied, and unknown when unknown
+     * cells count as occupied) or the complement ({@code obstacles == false}).
+     *
+     * @param unknownCells how unknown cells count
+     * @param obstacles    which side the seeds are
+     * @return 256 flags indexed by unsigned code
+     */
+    public static boolean[] seedFlags(UnknownCells unknownCells, boolean obstacles) {
+        boolean[] seed = new boolean[256];
+        seed[CellState.OCCUPIED.code()] = obstacles;
+        seed[CellState.FREE.code()] = !obstacles;
+        seed[CellState.UNKNOWN.code()] = (unknownCells == UnknownCells.OCCUPIED) == obstacles;
+        return seed;
+    }
+
+    /**
+     * Runs the kernel of a metric, after checking that the Euclidean squared distances fit in an int.
+     *
+     * @param metric the metric
+     * @param codes  cell codes, row-major; not modified
+     * @param rows   number of rows
+     * @param cols   number of columns
+     * @param seed   256 flags, indexed by unsigned code; not modified
+     * @param out    squared distances (Euclidean) or distances (brushfire) in cells; modified (overwritten)
+     * @throws IllegalArgumentException if the metric is Euclidean and {@code (rows-1)^2 + (cols-1)^2} exceeds
+     *                                  {@code Integer.MAX_VALUE}
+     */
+    public static void transform(DistanceMetric metric, byte[] codes, int rows, int cols, boolean[] seed, int[] out) {
+        switch (metric) {
+            case EUCLIDEAN:
+                long r = rows - 1L;
+                long c = cols - 1L;
+                if (r * r + c * c > Integer.MAX_VALUE) {
+                    throw new IllegalArgumentException("grid of " + rows + " x " + cols
+                            + " cells is too large for exact squared distances in an int: (rows-1)^2 + (cols-1)^2 "
+                            + "must be <= " + Integer.MAX_VALUE + ", got " + (r * r + c * c));
+                }
+                squaredEuclidean(codes, rows, cols, seed, out);
+                break;
+            case MANHATTAN:
+                manhattan(codes, rows, cols, seed, out);
+                break;
+            case CHESSBOARD:
+                chessboard(codes, rows, cols, seed, out);
+                break;
+            default:
+                throw new IllegalArgumentException("unknown metric " + metric);
+        }
     }
 
     /**

@@ -1,12 +1,11 @@
 package io.envrep.core.sdf;
 
-import io.envrep.core.distance.DistanceField;
 import io.envrep.core.distance.DistanceMetric;
 import io.envrep.core.distance.DistanceTransform;
 import io.envrep.core.distance.UnknownCells;
-import io.envrep.core.grid.CellState;
 import io.envrep.core.grid.GridGeometry;
 import io.envrep.core.grid.OccupancyGrid;
+import io.envrep.core.internal.DistanceKernels;
 import java.util.Arrays;
 import java.util.Objects;
 
@@ -62,36 +61,21 @@ public final class SignedDistanceField {
     public static SignedDistanceField compute(OccupancyGrid grid, DistanceTransform.Options options) {
         Objects.requireNonNull(grid, "grid");
         Objects.requireNonNull(options, "options");
-        boolean unknownIsObstacle = options.unknownCells() == UnknownCells.OCCUPIED;
-        // Outside: distance from non-obstacle cells to obstacles. Inside: distance from obstacles to free cells,
-        // computed as the transform of the inverted grid.
-        DistanceField outside = DistanceTransform.of(options).apply(grid);
-        DistanceField inside = DistanceTransform.of(options).apply(inverted(grid, unknownIsObstacle));
-        int[] out = outside.copyStoredValues();
-        int[] in = inside.copyStoredValues();
+        GridGeometry g = grid.geometry();
         byte[] codes = grid.codesView();
-        byte occupied = (byte) CellState.OCCUPIED.code();
-        byte unknown = (byte) CellState.UNKNOWN.code();
+        boolean[] obstacle = DistanceKernels.seedFlags(options.unknownCells(), true);
+        // Outside: distance from non-obstacle cells to the obstacles; inside: from obstacles to non-obstacles.
+        int[] out = new int[g.cellCount()];
+        int[] in = new int[g.cellCount()];
+        DistanceKernels.transform(options.metric(), codes, g.rows(), g.cols(), obstacle, out);
+        DistanceKernels.transform(options.metric(), codes, g.rows(), g.cols(),
+                DistanceKernels.seedFlags(options.unknownCells(), false), in);
         for (int i = 0; i < out.length; i++) {
-            byte b = codes[i];
-            if (b == occupied || (unknownIsObstacle && b == unknown)) {
-                out[i] = in[i] == Integer.MAX_VALUE ? MINUS_INFINITY : -in[i];
+            if (obstacle[codes[i] & 0xFF]) {
+                out[i] = in[i] == DistanceKernels.NO_SEED ? MINUS_INFINITY : -in[i];
             }
         }
-        return new SignedDistanceField(grid.geometry(), options.metric(), out);
-    }
-
-    private static OccupancyGrid inverted(OccupancyGrid grid, boolean unknownIsObstacle) {
-        byte[] src = grid.codesView();
-        OccupancyGrid.Builder b = OccupancyGrid.builder(grid.geometry());
-        byte[] dst = b.codesView();
-        for (int i = 0; i < src.length; i++) {
-            int code = src[i] & 0xFF;
-            boolean obstacle = code == CellState.OCCUPIED.code()
-                    || (unknownIsObstacle && code == CellState.UNKNOWN.code());
-            dst[i] = obstacle ? (byte) CellState.FREE.code() : (byte) CellState.OCCUPIED.code();
-        }
-        return b.build();
+        return new SignedDistanceField(g, options.metric(), out);
     }
 
     /**
