@@ -133,6 +133,7 @@
                    automatic modules; we depend on them on purpose (DESIGN.md). -->
               <arg>-Xlint:all,-requires-transitive-automatic,-requires-automatic,-processing</arg>
               <arg>-Xpkginfo:always</arg>
+              <arg>-Xdoclint:all/protected</arg>
             </compilerArgs>
             <showWarnings>true</showWarnings>
           </configuration>

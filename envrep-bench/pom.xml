@@ -54,6 +54,10 @@
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-compiler-plugin</artifactId>
         <configuration>
+          <!-- JMH generates undocumented classes: no doclint here, the API modules keep it -->
+          <compilerArgs combine.self="override">
+            <arg>-Xlint:all,-processing</arg>
+          </compilerArgs>
           <annotationProcessorPaths>
             <path>
               <groupId>org.openjdk.jmh</groupId>

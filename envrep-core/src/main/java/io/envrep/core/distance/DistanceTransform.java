@@ -36,6 +36,8 @@ public final class DistanceTransform {
         /**
          * Validates the options.
          *
+         * @param metric       the distance metric
+         * @param unknownCells how unknown cells count
          * @throws NullPointerException if an option is null
          */
         public Options {

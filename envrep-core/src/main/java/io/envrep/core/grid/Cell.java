@@ -11,6 +11,8 @@ public record Cell(int row, int col) {
     /**
      * Validates the indices.
      *
+     * @param row the component of the same name
+     * @param col the component of the same name
      * @throws IllegalArgumentException if row or col is negative
      */
     public Cell {

@@ -31,6 +31,10 @@ public record GridGeometry(int rows, int cols, double resolution, Pose2D origin)
     /**
      * Validates the frame.
      *
+     * @param rows the component of the same name
+     * @param cols the component of the same name
+     * @param resolution the component of the same name
+     * @param origin the component of the same name
      * @throws IllegalArgumentException if rows or cols is {@code < 1}, if {@code rows * cols} exceeds
      *                                  {@link #MAX_CELLS}, or if the resolution is not finite and positive
      * @throws NullPointerException     if origin is null

@@ -15,6 +15,9 @@ public record Pose2D(double x, double y, double yaw) {
     /**
      * Validates the components.
      *
+     * @param x the component of the same name
+     * @param y the component of the same name
+     * @param yaw the component of the same name
      * @throws IllegalArgumentException if any component is NaN or infinite
      */
     public Pose2D {

@@ -11,6 +11,8 @@ public record WorldPoint(double x, double y) {
     /**
      * Validates the coordinates.
      *
+     * @param x the component of the same name
+     * @param y the component of the same name
      * @throws IllegalArgumentException if x or y is NaN or infinite
      */
     public WorldPoint {

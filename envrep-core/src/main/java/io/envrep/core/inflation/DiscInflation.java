@@ -39,6 +39,9 @@ public final class DiscInflation {
         /**
          * Validates the options.
          *
+         * @param radiusMeters the robot radius in metres
+         * @param rule         open or closed collision rule
+         * @param conservative whether to add the discretisation margin
          * @throws IllegalArgumentException if the radius is NaN, infinite or negative
          * @throws NullPointerException     if rule is null
          */

@@ -16,7 +16,7 @@ import java.util.Objects;
  * cell in magnitude. A grid with no obstacle gives {@code +Infinity} everywhere, a grid with no free cell
  * {@code -Infinity} everywhere.
  *
- * <p>Obstacles are {@link CellState#OCCUPIED} cells, and {@link CellState#UNKNOWN} ones unless
+ * <p>Obstacles are {@link io.envrep.core.grid.CellState#OCCUPIED} cells, and {@link io.envrep.core.grid.CellState#UNKNOWN} ones unless
  * {@link UnknownCells#FREE} is asked for. Storage: one {@code int} per cell, the signed exact squared distance in
  * cells ({@link DistanceMetric#EUCLIDEAN}) or the signed distance in cells (brushfire metrics).
  *

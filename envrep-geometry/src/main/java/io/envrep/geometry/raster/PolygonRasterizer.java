@@ -43,6 +43,8 @@ public final class PolygonRasterizer {
         /**
          * Validates the options.
          *
+         * @param rule       which cells a polygon occupies
+         * @param arithmetic how cell-centre coordinates are computed
          * @throws NullPointerException if an option is null
          */
         public Options {

@@ -15,6 +15,9 @@ public record Place(long id, String name, WorldPoint position) {
     /**
      * Validates the place.
      *
+     * @param id the component of the same name
+     * @param name the component of the same name
+     * @param position the component of the same name
      * @throws NullPointerException if name or position is null
      */
     public Place {

@@ -16,6 +16,9 @@ public record Route(boolean found, List<Place> places, double cost) {
     /**
      * Validates the result and copies the list.
      *
+     * @param found the component of the same name
+     * @param places the component of the same name
+     * @param cost the component of the same name
      * @throws IllegalArgumentException if a found route has no places or a missing route has some
      */
     public Route {
