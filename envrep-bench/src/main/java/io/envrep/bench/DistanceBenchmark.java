@@ -2,7 +2,9 @@ package io.envrep.bench;
 
 import io.envrep.core.distance.DistanceField;
 import io.envrep.core.distance.DistanceTransform;
+import io.envrep.core.distance.Parallelism;
 import io.envrep.core.grid.OccupancyGrid;
+import java.util.concurrent.ForkJoinPool;
 import java.util.concurrent.TimeUnit;
 import org.openjdk.jmh.annotations.Benchmark;
 import org.openjdk.jmh.annotations.BenchmarkMode;
@@ -15,13 +17,14 @@ import org.openjdk.jmh.annotations.Param;
 import org.openjdk.jmh.annotations.Scope;
 import org.openjdk.jmh.annotations.Setup;
 import org.openjdk.jmh.annotations.State;
+import org.openjdk.jmh.annotations.TearDown;
 import org.openjdk.jmh.annotations.Warmup;
 
 /**
  * Distance-field benchmarks on generated office maps ({@link OfficeMaps}, seed 42, 0.05 m cells).
  *
  * <p>Run: {@code java -jar envrep-bench/target/benchmarks.jar DistanceBenchmark}, or one size with
- * {@code -p size=4096}.
+ * {@code -p size=4096}; {@code -p threads=1} for the sequential kernel only.
  */
 @State(Scope.Benchmark)
 @BenchmarkMode(Mode.AverageTime)
@@ -35,12 +38,32 @@ public class DistanceBenchmark {
     @Param({"1024", "4096"})
     public int size;
 
-    private OccupancyGrid grid;
+    /** Worker threads: 1 runs the kernel on the calling thread, more run it in bands on a pool of that size. */
+    @Param({"1", "2"})
+    public int threads;
 
-    /** Generates the map once per trial. */
+    private OccupancyGrid grid;
+    private ForkJoinPool pool;
+    private DistanceTransform transform;
+
+    /** Generates the map and the pool once per trial. */
     @Setup(Level.Trial)
     public void setUp() {
         grid = OfficeMaps.generate(size, 0.05, 42L);
+        Parallelism where = Parallelism.sequential();
+        if (threads > 1) {
+            pool = new ForkJoinPool(threads);
+            where = Parallelism.of(pool);
+        }
+        transform = DistanceTransform.of(DistanceTransform.Options.DEFAULT.withParallelism(where));
+    }
+
+    /** Stops the pool. */
+    @TearDown(Level.Trial)
+    public void tearDown() {
+        if (pool != null) {
+            pool.shutdown();
+        }
     }
 
     /**
@@ -50,6 +73,6 @@ public class DistanceBenchmark {
      */
     @Benchmark
     public DistanceField edt() {
-        return DistanceTransform.compute(grid);
+        return transform.apply(grid);
     }
 }

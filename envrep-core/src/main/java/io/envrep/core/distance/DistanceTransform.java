@@ -27,22 +27,47 @@ public final class DistanceTransform {
      *
      * @param metric       the distance metric
      * @param unknownCells how unknown cells count
+     * @param parallelism  where the kernel runs (the Euclidean kernel runs in bands on a pool; the brushfire
+     *                     kernels are sequential)
      */
-    public record Options(DistanceMetric metric, UnknownCells unknownCells) {
+    public record Options(DistanceMetric metric, UnknownCells unknownCells, Parallelism parallelism) {
 
-        /** Euclidean, unknown cells are obstacles. */
-        public static final Options DEFAULT = new Options(DistanceMetric.EUCLIDEAN, UnknownCells.OCCUPIED);
+        /** Euclidean, unknown cells are obstacles, sequential. */
+        public static final Options DEFAULT = new Options(DistanceMetric.EUCLIDEAN, UnknownCells.OCCUPIED,
+                Parallelism.sequential());
 
         /**
          * Validates the options.
          *
          * @param metric       the distance metric
          * @param unknownCells how unknown cells count
+         * @param parallelism  where the kernel runs
          * @throws NullPointerException if an option is null
          */
         public Options {
             Objects.requireNonNull(metric, "metric");
             Objects.requireNonNull(unknownCells, "unknownCells");
+            Objects.requireNonNull(parallelism, "parallelism");
+        }
+
+        /**
+         * These options with unknown cells counted another way.
+         *
+         * @param rule how unknown cells count
+         * @return the options
+         */
+        public Options withUnknownCells(UnknownCells rule) {
+            return new Options(metric, rule, parallelism);
+        }
+
+        /**
+         * These options run elsewhere.
+         *
+         * @param where where the kernel runs
+         * @return the options
+         */
+        public Options withParallelism(Parallelism where) {
+            return new Options(metric, unknownCells, where);
         }
 
         /**
@@ -52,7 +77,7 @@ public final class DistanceTransform {
          * @return the options
          */
         public static Options of(DistanceMetric metric) {
-            return new Options(metric, UnknownCells.OCCUPIED);
+            return new Options(metric, UnknownCells.OCCUPIED, Parallelism.sequential());
         }
     }
 
@@ -96,7 +121,8 @@ public final class DistanceTransform {
         GridGeometry g = grid.geometry();
         int[] out = new int[g.cellCount()];
         DistanceKernels.transform(options.metric(), grid.codesView(), g.rows(), g.cols(),
-                DistanceKernels.seedFlags(options.unknownCells(), true), out);
+                DistanceKernels.seedFlags(options.unknownCells(), true), out,
+                options.parallelism().pool().orElse(null));
         return new DistanceField(g, options.metric(), out);
     }
 

@@ -3,6 +3,7 @@ package io.envrep.core.internal;
 import io.envrep.core.distance.DistanceMetric;
 import io.envrep.core.distance.UnknownCells;
 import io.envrep.core.grid.CellState;
+import java.util.concurrent.ForkJoinPool;
 
 /**
  * Distance-transform kernels on a flat row-major grid of byte codes. A cell is a <em>seed</em> when
@@ -46,10 +47,12 @@ public final class DistanceKernels {
      * @param cols   number of columns
      * @param seed   256 flags, indexed by unsigned code; not modified
      * @param out    squared distances (Euclidean) or distances (brushfire) in cells; modified (overwritten)
+     * @param pool   the pool for the Euclidean kernel's bands, or null for sequential (brushfire is sequential)
      * @throws IllegalArgumentException if the metric is Euclidean and {@code (rows-1)^2 + (cols-1)^2} exceeds
      *                                  {@code Integer.MAX_VALUE}
      */
-    public static void transform(DistanceMetric metric, byte[] codes, int rows, int cols, boolean[] seed, int[] out) {
+    public static void transform(DistanceMetric metric, byte[] codes, int rows, int cols, boolean[] seed, int[] out,
+            ForkJoinPool pool) {
         switch (metric) {
             case EUCLIDEAN:
                 long r = rows - 1L;
@@ -59,7 +62,7 @@ public final class DistanceKernels {
                             + " cells is too large for exact squared distances in an int: (rows-1)^2 + (cols-1)^2 "
                             + "must be <= " + Integer.MAX_VALUE + ", got " + (r * r + c * c));
                 }
-                squaredEuclidean(codes, rows, cols, seed, out);
+                squaredEuclidean(codes, rows, cols, seed, out, pool);
                 break;
             case MANHATTAN:
                 manhattan(codes, rows, cols, seed, out);
@@ -77,47 +80,71 @@ public final class DistanceKernels {
      * Meijster, Roerdink and Hesselink (2000): a column pass computing the vertical distance to the nearest seed,
      * then a row pass taking the lower envelope of parabolas with the integer separator
      * {@code Sep(i, u) = (u^2 - i^2 + g(u)^2 - g(i)^2) div (2 (u - i))}. O(rows * cols) time; scratch of
-     * {@code 3 * cols} ints allocated once and reused for every row.
+     * {@code 3 * cols} ints per worker, allocated once and reused for every row.
+     *
+     * <p>With a pool, the column pass runs in bands of columns and the row pass in bands of rows, one task per band.
+     * Every cell is computed by exactly one task with the same integer arithmetic, so the result is identical to
+     * the sequential one.
      *
      * @param codes cell codes, row-major; not modified
      * @param rows  number of rows
      * @param cols  number of columns
      * @param seed  256 flags, indexed by unsigned code; not modified
      * @param out   squared distances; modified (overwritten)
+     * @param pool  the pool to run bands in, or null to run sequentially
      */
-    public static void squaredEuclidean(byte[] codes, int rows, int cols, boolean[] seed, int[] out) {
-        // Column pass, done row by row so both sweeps run along contiguous memory.
-        // g = rows means "no seed in this column"; g never exceeds rows, so g + 1 cannot overflow.
+    public static void squaredEuclidean(byte[] codes, int rows, int cols, boolean[] seed, int[] out,
+            ForkJoinPool pool) {
         final int none = rows;
-        for (int c = 0; c < cols; c++) {
+        Bands.run(pool, cols, COLUMN_BAND, (c0, c1) -> verticalDistances(codes, rows, cols, seed, out, c0, c1));
+        if (!anyColumnHasSeed(out, cols, none)) {
+            java.util.Arrays.fill(out, NO_SEED);
+            return;
+        }
+        Bands.run(pool, rows, Math.max(1, ROW_BAND_CELLS / cols), (r0, r1) -> lowerEnvelopes(out, cols, none, r0, r1));
+    }
+
+    /** Columns per band of the parallel column pass. */
+    private static final int COLUMN_BAND = 256;
+    /** Cells per band of the parallel row pass. */
+    private static final int ROW_BAND_CELLS = 1 << 16;
+
+    /**
+     * Column pass over columns {@code [c0, c1)}: distance in rows to the nearest seed in the same column; {@code rows}
+     * means "no seed in this column". Done row by row so both sweeps run along contiguous memory.
+     */
+    private static void verticalDistances(byte[] codes, int rows, int cols, boolean[] seed, int[] out, int c0,
+            int c1) {
+        // g never exceeds rows ("none"), so g + 1 cannot overflow.
+        final int none = rows;
+        for (int c = c0; c < c1; c++) {
             out[c] = seed[codes[c] & 0xFF] ? 0 : none;
         }
         for (int r = 1; r < rows; r++) {
             int offset = r * cols;
             int above = offset - cols;
-            for (int c = 0; c < cols; c++) {
+            for (int c = c0; c < c1; c++) {
                 out[offset + c] = seed[codes[offset + c] & 0xFF] ? 0 : Math.min(out[above + c] + 1, none);
             }
         }
         for (int r = rows - 2; r >= 0; r--) {
             int offset = r * cols;
             int below = offset + cols;
-            for (int c = 0; c < cols; c++) {
+            for (int c = c0; c < c1; c++) {
                 int fromBelow = out[below + c] + 1;
                 if (fromBelow < out[offset + c]) {
                     out[offset + c] = fromBelow;
                 }
             }
         }
-        if (!anyColumnHasSeed(out, cols, none)) {
-            java.util.Arrays.fill(out, NO_SEED);
-            return;
-        }
-        // Row pass: lower envelope of the parabolas (x - s)^2 + g(s)^2 over the columns s with a seed.
+    }
+
+    /** Row pass over rows {@code [r0, r1)}: lower envelope of the parabolas (x - s)^2 + g(s)^2, s with a seed. */
+    private static void lowerEnvelopes(int[] out, int cols, int none, int r0, int r1) {
         int[] g = new int[cols];
         int[] site = new int[cols];
         int[] start = new int[cols];
-        for (int r = 0; r < rows; r++) {
+        for (int r = r0; r < r1; r++) {
             int offset = r * cols;
             System.arraycopy(out, offset, g, 0, cols);
             int k = -1;

@@ -8,6 +8,7 @@ import io.envrep.core.grid.OccupancyGrid;
 import io.envrep.core.internal.DistanceKernels;
 import java.util.Arrays;
 import java.util.Objects;
+import java.util.concurrent.ForkJoinPool;
 
 /**
  * An immutable signed distance field in the CENTER convention of the seed lab, scipy and MATLAB {@code bwdist}:
@@ -67,9 +68,10 @@ public final class SignedDistanceField {
         // Outside: distance from non-obstacle cells to the obstacles; inside: from obstacles to non-obstacles.
         int[] out = new int[g.cellCount()];
         int[] in = new int[g.cellCount()];
-        DistanceKernels.transform(options.metric(), codes, g.rows(), g.cols(), obstacle, out);
+        ForkJoinPool pool = options.parallelism().pool().orElse(null);
+        DistanceKernels.transform(options.metric(), codes, g.rows(), g.cols(), obstacle, out, pool);
         DistanceKernels.transform(options.metric(), codes, g.rows(), g.cols(),
-                DistanceKernels.seedFlags(options.unknownCells(), false), in);
+                DistanceKernels.seedFlags(options.unknownCells(), false), in, pool);
         for (int i = 0; i < out.length; i++) {
             if (obstacle[codes[i] & 0xFF]) {
                 out[i] = in[i] == DistanceKernels.NO_SEED ? MINUS_INFINITY : -in[i];

@@ -52,7 +52,7 @@ class DistanceTransformTest {
         for (UnknownCells unknown : UnknownCells.values()) {
             List<OccupancyGrid> grids = RandomGrids.suite(20261213L + metric.ordinal());
             for (OccupancyGrid grid : grids) {
-                DistanceField f = DistanceTransform.of(new DistanceTransform.Options(metric, unknown)).apply(grid);
+                DistanceField f = DistanceTransform.of(DistanceTransform.Options.of(metric).withUnknownCells(unknown)).apply(grid);
                 GridGeometry g = grid.geometry();
                 for (int r = 0; r < g.rows(); r++) {
                     for (int c = 0; c < g.cols(); c++) {

@@ -89,7 +89,7 @@ class SignedDistanceFieldTest {
                 .set(0, 4, CellState.UNKNOWN).build();
         SignedDistanceField safe = SignedDistanceField.compute(grid);
         SignedDistanceField open = SignedDistanceField.compute(grid,
-                new DistanceTransform.Options(DistanceMetric.EUCLIDEAN, UnknownCells.FREE));
+                DistanceTransform.Options.DEFAULT.withUnknownCells(UnknownCells.FREE));
         assertEquals(-1.0, safe.signedDistanceMeters(0, 4));
         assertEquals(1.0, safe.signedDistanceMeters(0, 3));
         assertEquals(4.0, open.signedDistanceMeters(0, 4));

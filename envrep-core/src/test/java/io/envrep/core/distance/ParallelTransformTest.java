@@ -1,0 +1,46 @@
+package io.envrep.core.distance;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+
+import io.envrep.core.grid.OccupancyGrid;
+import io.envrep.core.sdf.SignedDistanceField;
+import java.util.Random;
+import java.util.concurrent.ForkJoinPool;
+import org.junit.jupiter.api.AfterAll;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+
+/** Parallel kernels must give results identical to the sequential ones (BoofCV's CompareIdenticalFunctions). */
+class ParallelTransformTest {
+
+    private static ForkJoinPool pool;
+
+    @BeforeAll
+    static void startPool() {
+        pool = new ForkJoinPool(4);
+    }
+
+    @AfterAll
+    static void stopPool() {
+        pool.shutdown();
+    }
+
+    @Test
+    void parallelEdt_onSeededGridsOfManyShapes_isIdenticalToSequential() {
+        Random random = new Random(20261213L);
+        // shapes below and above the band sizes (256 columns, 65536 cells per row band), including 1 x N and N x 1
+        int[][] shapes = {{1, 3000}, {3000, 1}, {700, 300}, {300, 700}, {513, 1029}, {1200, 1200}};
+        for (int[] shape : shapes) {
+            for (double density : new double[] {0.0, 0.0005, 0.05, 0.4}) {
+                OccupancyGrid grid = RandomGrids.random(random, shape[0], shape[1], density, 0.02);
+                DistanceTransform.Options sequential = DistanceTransform.Options.DEFAULT;
+                DistanceTransform.Options parallel = sequential.withParallelism(Parallelism.of(pool));
+                DistanceField a = DistanceTransform.of(sequential).apply(grid);
+                DistanceField b = DistanceTransform.of(parallel).apply(grid);
+                assertArrayEquals(a.copyStoredValues(), b.copyStoredValues(), shape[0] + " x " + shape[1]);
+                assertEquals(SignedDistanceField.compute(grid, sequential), SignedDistanceField.compute(grid, parallel));
+            }
+        }
+    }
+}
