@@ -47,6 +47,12 @@ public final class OccupancyGrid {
             throw new IllegalArgumentException("codes must have rows * cols = " + geometry.cellCount()
                     + " entries, got " + codes.length);
         }
+        byte[] copy = codes.clone();
+        requireValidCodes(copy);
+        return new OccupancyGrid(geometry, copy);
+    }
+
+    private static void requireValidCodes(byte[] codes) {
         for (int i = 0; i < codes.length; i++) {
             int c = codes[i] & 0xFF;
             if (c != 0 && c != 1 && c != 255) {
@@ -54,7 +60,6 @@ public final class OccupancyGrid {
                         + " must be 0 (free), 1 (occupied) or 255 (unknown), got " + c);
             }
         }
-        return new OccupancyGrid(geometry, codes.clone());
     }
 
     /**
@@ -259,13 +264,7 @@ public final class OccupancyGrid {
          */
         public OccupancyGrid build() {
             byte[] a = live();
-            for (int i = 0; i < a.length; i++) {
-                int c = a[i] & 0xFF;
-                if (c != 0 && c != 1 && c != 255) {
-                    throw new IllegalArgumentException("cell code at index " + i
-                            + " must be 0 (free), 1 (occupied) or 255 (unknown), got " + c);
-                }
-            }
+            requireValidCodes(a);
             codes = null;
             return new OccupancyGrid(geometry, a);
         }
