@@ -9,6 +9,7 @@
  */
 module io.envrep.core {
     requires transitive java.desktop; // GridPictures returns java.awt.image.BufferedImage
+    requires org.yaml.snakeyaml;
 
     exports io.envrep.core.grid;
     exports io.envrep.core.distance;

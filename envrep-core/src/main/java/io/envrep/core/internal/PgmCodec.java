@@ -1,0 +1,181 @@
+package io.envrep.core.internal;
+
+import io.envrep.core.io.MapFormatException;
+import io.envrep.core.io.ReadLimits;
+import java.io.IOException;
+import java.io.OutputStream;
+import java.nio.charset.StandardCharsets;
+
+/**
+ * Netpbm grey maps (PGM): binary P5 and plain P2, 8-bit ({@code maxval <= 255}) and 16-bit big-endian
+ * ({@code maxval <= 65535}), comments ({@code #} to the end of the line) between header tokens. Hardened: every
+ * number is bounded, the size is checked against {@link ReadLimits} before the raster is allocated, and a
+ * truncated raster or a sample above {@code maxval} is reported with its byte offset.
+ */
+public final class PgmCodec {
+
+    private PgmCodec() {
+    }
+
+    /**
+     * Decodes a PGM file held in memory.
+     *
+     * @param data   the file's bytes; not modified
+     * @param source the file name, for messages
+     * @param limits the size limit
+     * @return the image
+     * @throws MapFormatException if the bytes are not a valid PGM within the limits
+     */
+    public static GreyImage decode(byte[] data, String source, ReadLimits limits) {
+        Cursor in = new Cursor(data, source);
+        if (data.length < 2 || data[0] != 'P' || (data[1] != '5' && data[1] != '2')) {
+            throw new MapFormatException(source + ": byte 0: not a PGM file; expected the magic number P5 or P2");
+        }
+        boolean plain = data[1] == '2';
+        in.pos = 2;
+        long width = in.headerNumber("width");
+        long height = in.headerNumber("height");
+        limits.check(source + ": header", width, height);
+        long maxValue = in.headerNumber("maxval");
+        if (maxValue < 1 || maxValue > 65535) {
+            throw new MapFormatException(source + ": header: maxval " + maxValue + " out of range; expected 1..65535");
+        }
+        int n = (int) (width * height);
+        char[] samples;
+        if (plain) {
+            samples = new char[n];
+            for (int i = 0; i < n; i++) {
+                long v = in.rasterNumber(i, n);
+                if (v > maxValue) {
+                    throw new MapFormatException(source + ": byte " + in.tokenStart + ": sample " + v
+                            + " exceeds maxval " + maxValue);
+                }
+                samples[i] = (char) v;
+            }
+        } else {
+            // exactly one whitespace byte separates maxval from the raster
+            if (in.pos >= data.length || !isSpace(data[in.pos])) {
+                throw new MapFormatException(source + ": byte " + in.pos
+                        + ": expected one whitespace byte after maxval, then the raster");
+            }
+            in.pos++;
+            int bytesPerSample = maxValue < 256 ? 1 : 2;
+            long need = (long) n * bytesPerSample;
+            long have = data.length - in.pos;
+            if (have < need) {
+                throw new MapFormatException(source + ": truncated raster: " + width + " x " + height + " at "
+                        + bytesPerSample + " byte(s) per sample needs " + need + " bytes after the header (byte "
+                        + in.pos + "), got " + have);
+            }
+            samples = new char[n];
+            int p = in.pos;
+            if (bytesPerSample == 1) {
+                for (int i = 0; i < n; i++) {
+                    samples[i] = (char) (data[p + i] & 0xFF);
+                }
+            } else {
+                for (int i = 0; i < n; i++) {
+                    samples[i] = (char) (((data[p + 2 * i] & 0xFF) << 8) | (data[p + 2 * i + 1] & 0xFF));
+                }
+            }
+            for (int i = 0; i < n; i++) {
+                if (samples[i] > maxValue) {
+                    throw new MapFormatException(source + ": byte " + (p + (long) i * bytesPerSample) + ": sample "
+                            + (int) samples[i] + " exceeds maxval " + maxValue);
+                }
+            }
+        }
+        return new GreyImage((int) width, (int) height, (int) maxValue, samples, null);
+    }
+
+    /**
+     * Encodes an 8-bit binary PGM (P5, maxval 255) with map_saver's comment line.
+     *
+     * @param pixels     {@code width * height} grey values 0..255, top row first; not modified
+     * @param width      columns
+     * @param height     rows
+     * @param resolution metres per pixel, for the comment
+     * @param out        the destination; written, not closed
+     * @throws IOException if writing fails
+     */
+    public static void encode(byte[] pixels, int width, int height, double resolution, OutputStream out)
+            throws IOException {
+        String header = String.format(java.util.Locale.ROOT, "P5\n# CREATOR: envrep %.3f m/pix\n%d %d\n255\n",
+                resolution, width, height);
+        out.write(header.getBytes(StandardCharsets.US_ASCII));
+        out.write(pixels, 0, width * height);
+    }
+
+    private static boolean isSpace(byte b) {
+        return b == ' ' || b == '\t' || b == '\n' || b == '\r' || b == 0x0B || b == 0x0C;
+    }
+
+    /** Reads decimal tokens with comment skipping. */
+    private static final class Cursor {
+        final byte[] data;
+        final String source;
+        int pos;
+        int tokenStart;
+
+        Cursor(byte[] data, String source) {
+            this.data = data;
+            this.source = source;
+        }
+
+        long headerNumber(String what) {
+            skipSpaceAndComments();
+            if (pos >= data.length) {
+                throw new MapFormatException(source + ": byte " + pos + ": truncated header; expected " + what);
+            }
+            return number(what);
+        }
+
+        long rasterNumber(int index, int count) {
+            skipSpaceAndComments();
+            if (pos >= data.length) {
+                throw new MapFormatException(source + ": byte " + pos + ": truncated raster: got " + index
+                        + " of " + count + " samples");
+            }
+            return number("sample " + index);
+        }
+
+        private void skipSpaceAndComments() {
+            while (pos < data.length) {
+                byte b = data[pos];
+                if (b == '#') {
+                    while (pos < data.length && data[pos] != '\n' && data[pos] != '\r') {
+                        pos++;
+                    }
+                } else if (isSpace(b)) {
+                    pos++;
+                } else {
+                    return;
+                }
+            }
+        }
+
+        private long number(String what) {
+            tokenStart = pos;
+            long v = 0;
+            int digits = 0;
+            while (pos < data.length && data[pos] >= '0' && data[pos] <= '9') {
+                v = v * 10 + (data[pos] - '0');
+                pos++;
+                if (++digits > 10) {
+                    throw new MapFormatException(source + ": byte " + tokenStart + ": " + what
+                            + " has more than 10 digits");
+                }
+            }
+            if (digits == 0) {
+                String found = data[pos] == '-' ? "a negative number" : "'" + (char) (data[pos] & 0xFF) + "'";
+                throw new MapFormatException(source + ": byte " + tokenStart + ": expected " + what
+                        + " as a non-negative decimal number, got " + found);
+            }
+            if (pos < data.length && !isSpace(data[pos]) && data[pos] != '#') {
+                throw new MapFormatException(source + ": byte " + pos + ": expected whitespace after " + what
+                        + ", got '" + (char) (data[pos] & 0xFF) + "'");
+            }
+            return v;
+        }
+    }
+}

@@ -1,0 +1,534 @@
+package io.envrep.core.io;
+
+import io.envrep.core.grid.GridGeometry;
+import io.envrep.core.grid.OccupancyGrid;
+import io.envrep.core.grid.OccupancyValues;
+import io.envrep.core.grid.Pose2D;
+import io.envrep.core.internal.GreyImage;
+import io.envrep.core.internal.PgmCodec;
+import java.awt.image.BufferedImage;
+import java.awt.image.Raster;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.OutputStream;
+import java.io.Writer;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.Iterator;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Objects;
+import javax.imageio.ImageIO;
+import javax.imageio.ImageReader;
+import javax.imageio.stream.ImageInputStream;
+import org.yaml.snakeyaml.LoaderOptions;
+import org.yaml.snakeyaml.Yaml;
+import org.yaml.snakeyaml.constructor.SafeConstructor;
+import org.yaml.snakeyaml.error.YAMLException;
+
+/**
+ * ROS map_server / nav2 maps: a YAML file and the image beside it.
+ *
+ * <p>Reading (nav2's {@code loadMapYaml} / {@code loadMapFromFile}): keys {@code image} (relative to the YAML's
+ * folder), {@code resolution}, {@code origin [x, y, yaw]}, {@code negate} (0/1 or a boolean),
+ * {@code occupied_thresh}, {@code free_thresh} are required, {@code mode} ({@code trinary} by default,
+ * {@code scale}, {@code raw}) is optional. For a pixel of grey value v (the mean of R, G, B for colour images) in
+ * {@code 0..maxval}: {@code p = (maxval - v) / maxval}, or {@code v / maxval} with negate. Trinary: occupied (100)
+ * if {@code p >= occupied_thresh}, free (0) if {@code p <= free_thresh}, else unknown (-1), nav2's rule;
+ * {@link ThresholdRule#ROS1} uses the strict {@code >} and {@code <}. Scale: the same ends, and
+ * {@code round((p - free) / (occ - free) * 100)} between them (ROS 1: {@code 1 + 98 (p - free) / (occ - free)}
+ * truncated). Raw: {@code v} if {@code 0 <= v <= 100}, else -1 (nav2). A pixel with alpha below 255 is unknown in
+ * trinary and scale mode (nav2). The image's top row is the map's top row (max y): rows are flipped.
+ *
+ * <p>Images: PGM (P5 and P2, 8- and 16-bit, read by envrep's own hardened reader) and anything javax.imageio reads
+ * (PNG grey, RGB, with alpha; BMP).
+ *
+ * <p>Writing (map_saver): trinary images with pixels 254 free, 0 occupied, 205 unknown and the fixed thresholds
+ * 0.65 / 0.196 in the YAML; scale images with grey {@code 255 (100 - v) / 100} (rounded) and unknown fully
+ * transparent in a PNG, or grey 205 in a PGM; raw images with {@code v}, unknown 255.
+ */
+public final class RosMap {
+
+    /** How pixel values become occupancy values. */
+    public enum Mode {
+        /** Occupied, free or unknown by the two thresholds (the default). */
+        TRINARY,
+        /** Occupancy percentages between the thresholds. */
+        SCALE,
+        /** The pixel value is the occupancy value. */
+        RAW
+    }
+
+    /** Which threshold comparisons decide trinary and scale cells. */
+    public enum ThresholdRule {
+        /** nav2 (since its Eigen loader): {@code p >= occupied_thresh} occupied, {@code p <= free_thresh} free. */
+        NAV2,
+        /** ROS 1 map_server: {@code p > occupied_thresh} occupied, {@code p < free_thresh} free. */
+        ROS1
+    }
+
+    /** Image formats for writing. */
+    public enum ImageFormat {
+        /** Binary 8-bit PGM (P5), as map_saver writes. */
+        PGM,
+        /** PNG (grey, or grey with alpha for scale mode). */
+        PNG
+    }
+
+    /**
+     * The contents of a map YAML file.
+     *
+     * @param image          the image path as written in the YAML (relative to the YAML's folder unless absolute)
+     * @param resolution     metres per pixel
+     * @param origin         the pose of the lower-left pixel's outer corner
+     * @param negate         whether grey values are inverted
+     * @param occupiedThresh the occupied threshold in [0, 1]
+     * @param freeThresh     the free threshold in [0, 1], below {@code occupiedThresh}
+     * @param mode           the mode
+     */
+    public record Metadata(String image, double resolution, Pose2D origin, boolean negate, double occupiedThresh,
+            double freeThresh, Mode mode) {
+
+        /**
+         * Validates the metadata.
+         *
+         * @param image          the component of the same name
+         * @param resolution     the component of the same name
+         * @param origin         the component of the same name
+         * @param negate         the component of the same name
+         * @param occupiedThresh the component of the same name
+         * @param freeThresh     the component of the same name
+         * @param mode           the component of the same name
+         * @throws IllegalArgumentException if the resolution is not finite and positive, a threshold is outside
+         *                                  [0, 1], or {@code freeThresh >= occupiedThresh}
+         */
+        public Metadata {
+            Objects.requireNonNull(image, "image");
+            Objects.requireNonNull(origin, "origin");
+            Objects.requireNonNull(mode, "mode");
+            if (!(resolution > 0) || !Double.isFinite(resolution)) {
+                throw new IllegalArgumentException("resolution must be finite and > 0, got " + resolution);
+            }
+            if (!(occupiedThresh >= 0 && occupiedThresh <= 1)) {
+                throw new IllegalArgumentException("occupied_thresh must be in [0, 1], got " + occupiedThresh);
+            }
+            if (!(freeThresh >= 0 && freeThresh <= 1)) {
+                throw new IllegalArgumentException("free_thresh must be in [0, 1], got " + freeThresh);
+            }
+            if (freeThresh >= occupiedThresh) {
+                throw new IllegalArgumentException("free_thresh must be below occupied_thresh, got free_thresh "
+                        + freeThresh + " and occupied_thresh " + occupiedThresh);
+            }
+        }
+
+        /**
+         * What map_saver writes for a trinary map: negate 0, thresholds 0.65 / 0.196.
+         *
+         * @param image      the image file name
+         * @param geometry   the frame (resolution and origin)
+         * @return the metadata
+         */
+        public static Metadata savedTrinary(String image, GridGeometry geometry) {
+            return new Metadata(image, geometry.resolution(), geometry.origin(), false, 0.65, 0.196, Mode.TRINARY);
+        }
+    }
+
+    /**
+     * Options of a read.
+     *
+     * @param rule   the threshold rule
+     * @param limits the largest map accepted
+     */
+    public record ReadOptions(ThresholdRule rule, ReadLimits limits) {
+
+        /**
+         * Validates the options.
+         *
+         * @param rule   the component of the same name
+         * @param limits the component of the same name
+         */
+        public ReadOptions {
+            Objects.requireNonNull(rule, "rule");
+            Objects.requireNonNull(limits, "limits");
+        }
+
+        /**
+         * nav2's rule and the default limits.
+         *
+         * @return the options
+         */
+        public static ReadOptions defaults() {
+            return new ReadOptions(ThresholdRule.NAV2, ReadLimits.defaults());
+        }
+    }
+
+    /**
+     * A loaded map.
+     *
+     * @param values   the occupancy values, row 0 at the bottom
+     * @param metadata the YAML's contents
+     */
+    public record Loaded(OccupancyValues values, Metadata metadata) {
+
+        /**
+         * Validates the map.
+         *
+         * @param values   the component of the same name
+         * @param metadata the component of the same name
+         */
+        public Loaded {
+            Objects.requireNonNull(values, "values");
+            Objects.requireNonNull(metadata, "metadata");
+        }
+
+        /**
+         * The trinary grid ({@link OccupancyValues#toGrid()}; a trinary map converts exactly).
+         *
+         * @return the grid
+         */
+        public OccupancyGrid grid() {
+            return values.toGrid();
+        }
+    }
+
+    private RosMap() {
+    }
+
+    /**
+     * Reads a map with nav2's rule and the default limits.
+     *
+     * @param yaml the YAML file
+     * @return the map
+     * @throws IOException        if a file cannot be read
+     * @throws MapFormatException if a file is malformed or inconsistent
+     */
+    public static Loaded read(Path yaml) throws IOException {
+        return read(yaml, ReadOptions.defaults());
+    }
+
+    /**
+     * Reads a map.
+     *
+     * @param yaml    the YAML file
+     * @param options rule and limits
+     * @return the map
+     * @throws IOException        if a file cannot be read
+     * @throws MapFormatException if a file is malformed or inconsistent
+     */
+    public static Loaded read(Path yaml, ReadOptions options) throws IOException {
+        Metadata m = readMetadata(yaml);
+        Path folder = yaml.toAbsolutePath().getParent();
+        Path image = folder.resolve(m.image());
+        if (!Files.isRegularFile(image)) {
+            throw new MapFormatException(yaml + ": image '" + m.image() + "' not found (looked for " + image + ")");
+        }
+        GreyImage img = readImage(image, options.limits());
+        GridGeometry g = new GridGeometry(img.height(), img.width(), m.resolution(), m.origin());
+        return new Loaded(OccupancyValues.of(g, toValues(img, m, options.rule())), m);
+    }
+
+    /**
+     * Reads and validates a map YAML file (not the image).
+     *
+     * @param yaml the YAML file
+     * @return its contents
+     * @throws IOException        if the file cannot be read
+     * @throws MapFormatException if a key is missing or mistyped, or a value is out of range
+     */
+    public static Metadata readMetadata(Path yaml) throws IOException {
+        Object doc;
+        try (InputStream in = Files.newInputStream(yaml)) {
+            doc = new Yaml(new SafeConstructor(new LoaderOptions())).load(in);
+        } catch (NoSuchFileException e) {
+            throw e;
+        } catch (YAMLException e) {
+            throw new MapFormatException(yaml + ": not valid YAML: " + e.getMessage().replace('\n', ' '));
+        }
+        if (!(doc instanceof Map)) {
+            throw new MapFormatException(yaml + ": expected a YAML mapping with keys image, resolution, origin, "
+                    + "negate, occupied_thresh, free_thresh");
+        }
+        Map<?, ?> map = (Map<?, ?>) doc;
+        String image = string(yaml, map, "image");
+        double resolution = number(yaml, map, "resolution");
+        Object originValue = required(yaml, map, "origin");
+        if (!(originValue instanceof List) || ((List<?>) originValue).size() != 3) {
+            throw new MapFormatException(yaml + ": key 'origin': expected a list of 3 numbers [x, y, yaw], got "
+                    + originValue);
+        }
+        double[] o = new double[3];
+        for (int i = 0; i < 3; i++) {
+            Object v = ((List<?>) originValue).get(i);
+            if (!(v instanceof Number) || !Double.isFinite(((Number) v).doubleValue())) {
+                throw new MapFormatException(yaml + ": key 'origin': element " + i + " must be a finite number, got "
+                        + v);
+            }
+            o[i] = ((Number) v).doubleValue();
+        }
+        Object negateValue = required(yaml, map, "negate");
+        boolean negate;
+        if (negateValue instanceof Boolean) {
+            negate = (Boolean) negateValue;
+        } else if (negateValue instanceof Integer && ((Integer) negateValue == 0 || (Integer) negateValue == 1)) {
+            negate = (Integer) negateValue == 1;
+        } else {
+            throw new MapFormatException(yaml + ": key 'negate': expected 0, 1, true or false, got " + negateValue);
+        }
+        double occ = number(yaml, map, "occupied_thresh");
+        double free = number(yaml, map, "free_thresh");
+        Mode mode = Mode.TRINARY;
+        if (map.containsKey("mode")) {
+            Object v = map.get("mode");
+            String s = String.valueOf(v).toLowerCase(Locale.ROOT);
+            switch (s) {
+                case "trinary":
+                    mode = Mode.TRINARY;
+                    break;
+                case "scale":
+                    mode = Mode.SCALE;
+                    break;
+                case "raw":
+                    mode = Mode.RAW;
+                    break;
+                default:
+                    throw new MapFormatException(yaml + ": key 'mode': expected trinary, scale or raw, got " + v);
+            }
+        }
+        try {
+            return new Metadata(image, resolution, new Pose2D(o[0], o[1], o[2]), negate, occ, free, mode);
+        } catch (IllegalArgumentException e) {
+            throw new MapFormatException(yaml + ": " + e.getMessage());
+        }
+    }
+
+    /**
+     * Writes a map YAML file for the given metadata, in map_saver's key order.
+     *
+     * @param m   the metadata
+     * @param out the destination; written, not closed
+     * @throws IOException if writing fails
+     */
+    public static void writeMetadata(Metadata m, Writer out) throws IOException {
+        StringBuilder sb = new StringBuilder();
+        sb.append("image: ").append(m.image()).append('\n');
+        sb.append("mode: ").append(m.mode().name().toLowerCase(Locale.ROOT)).append('\n');
+        sb.append("resolution: ").append(m.resolution()).append('\n');
+        sb.append("origin: [").append(m.origin().x()).append(", ").append(m.origin().y()).append(", ")
+                .append(m.origin().yaw()).append("]\n");
+        sb.append("negate: ").append(m.negate() ? 1 : 0).append('\n');
+        sb.append("occupied_thresh: ").append(m.occupiedThresh()).append('\n');
+        sb.append("free_thresh: ").append(m.freeThresh()).append('\n');
+        out.write(sb.toString());
+        out.flush();
+    }
+
+    /**
+     * Writes the image of a map in a mode (map_saver's pixel rules, see the class comment).
+     *
+     * @param values the occupancy values; not modified
+     * @param mode   the mode
+     * @param format the image format
+     * @param out    the destination; written, not closed
+     * @throws IOException if writing fails
+     */
+    public static void writeImage(OccupancyValues values, Mode mode, ImageFormat format, OutputStream out)
+            throws IOException {
+        GridGeometry g = values.geometry();
+        int w = g.cols();
+        int h = g.rows();
+        byte[] v = values.valuesView();
+        byte[] grey = new byte[w * h];
+        byte[] alpha = mode == Mode.SCALE && format == ImageFormat.PNG ? new byte[w * h] : null;
+        for (int r = 0; r < h; r++) {
+            int dst = (h - 1 - r) * w;
+            int src = r * w;
+            for (int c = 0; c < w; c++) {
+                int x = v[src + c];
+                int pixel;
+                switch (mode) {
+                    case TRINARY:
+                        pixel = x < 0 ? 205 : x <= OccupancyValues.FREE_AT_MOST ? 254
+                                : x >= OccupancyValues.OCCUPIED_AT_LEAST ? 0 : 205;
+                        break;
+                    case SCALE:
+                        pixel = x < 0 ? 205 : (int) Math.round(255.0 * (100 - x) / 100.0);
+                        break;
+                    default:
+                        pixel = x < 0 ? 255 : x;
+                }
+                grey[dst + c] = (byte) pixel;
+                if (alpha != null) {
+                    alpha[dst + c] = (byte) (x < 0 ? 0 : 255);
+                }
+            }
+        }
+        if (format == ImageFormat.PGM) {
+            PgmCodec.encode(grey, w, h, g.resolution(), out);
+            return;
+        }
+        BufferedImage img = new BufferedImage(w, h, alpha == null ? BufferedImage.TYPE_BYTE_GRAY
+                : BufferedImage.TYPE_INT_ARGB);
+        if (alpha == null) {
+            img.getRaster().setDataElements(0, 0, w, h, grey);
+        } else {
+            int[] argb = new int[w * h];
+            for (int i = 0; i < argb.length; i++) {
+                int gv = grey[i] & 0xFF;
+                argb[i] = ((alpha[i] & 0xFF) << 24) | (gv << 16) | (gv << 8) | gv;
+            }
+            img.setRGB(0, 0, w, h, argb, 0, w);
+        }
+        if (!ImageIO.write(img, "png", out)) {
+            throw new IOException("no PNG writer available in this Java runtime");
+        }
+    }
+
+    /**
+     * Writes a trinary grid as map_saver does: {@code NAME.yaml} and {@code NAME.pgm} beside it (not atomic: the
+     * command line writes through temporary files).
+     *
+     * @param grid the grid; not modified
+     * @param yaml the YAML path; the image goes beside it with the same base name
+     * @throws IOException if writing fails
+     */
+    public static void write(OccupancyGrid grid, Path yaml) throws IOException {
+        String base = yaml.getFileName().toString().replaceFirst("\\.ya?ml$", "");
+        Path image = yaml.resolveSibling(base + ".pgm");
+        try (OutputStream o = Files.newOutputStream(image)) {
+            writeImage(OccupancyValues.of(grid), Mode.TRINARY, ImageFormat.PGM, o);
+        }
+        try (Writer w = Files.newBufferedWriter(yaml)) {
+            writeMetadata(Metadata.savedTrinary(image.getFileName().toString(), grid.geometry()), w);
+        }
+    }
+
+    private static GreyImage readImage(Path image, ReadLimits limits) throws IOException {
+        String name = image.getFileName().toString().toLowerCase(Locale.ROOT);
+        if (name.endsWith(".pgm")) {
+            long size = Files.size(image);
+            if (size > Integer.MAX_VALUE - 8) {
+                throw new MapFormatException(image + ": file of " + size + " bytes is larger than any PGM envrep "
+                        + "reads (2 GiB)");
+            }
+            return PgmCodec.decode(Files.readAllBytes(image), image.toString(), limits);
+        }
+        try (ImageInputStream in = ImageIO.createImageInputStream(image.toFile())) {
+            Iterator<ImageReader> readers = in == null ? null : ImageIO.getImageReaders(in);
+            if (readers == null || !readers.hasNext()) {
+                throw new MapFormatException(image + ": not an image format envrep reads; expected PGM, PNG or BMP");
+            }
+            ImageReader reader = readers.next();
+            try {
+                reader.setInput(in);
+                limits.check(image + ": header", reader.getWidth(0), reader.getHeight(0));
+                return toGrey(reader.read(0));
+            } catch (javax.imageio.IIOException e) {
+                throw new MapFormatException(image + ": cannot decode image: " + e.getMessage());
+            } finally {
+                reader.dispose();
+            }
+        }
+    }
+
+    /** Grey samples of a decoded image: the grey channel, or R + G + B (maxValue 765) for colour images. */
+    private static GreyImage toGrey(BufferedImage img) {
+        int w = img.getWidth();
+        int h = img.getHeight();
+        Raster raster = img.getRaster();
+        int bands = raster.getNumBands();
+        boolean hasAlpha = img.getColorModel().hasAlpha();
+        int colourBands = hasAlpha ? bands - 1 : bands;
+        int bits = img.getColorModel().getComponentSize(0);
+        int maxValue = (1 << Math.min(16, bits)) - 1;
+        char[] samples = new char[w * h];
+        byte[] alpha = hasAlpha ? new byte[w * h] : null;
+        int[] pixel = new int[bands];
+        int alphaMax = hasAlpha ? (1 << img.getColorModel().getComponentSize(bands - 1)) - 1 : 255;
+        for (int y = 0; y < h; y++) {
+            for (int x = 0; x < w; x++) {
+                raster.getPixel(x, y, pixel);
+                int i = y * w + x;
+                if (colourBands >= 3) {
+                    samples[i] = (char) (pixel[0] + pixel[1] + pixel[2]);
+                } else {
+                    samples[i] = (char) pixel[0];
+                }
+                if (alpha != null) {
+                    alpha[i] = (byte) (pixel[bands - 1] * 255 / alphaMax);
+                }
+            }
+        }
+        return new GreyImage(w, h, colourBands >= 3 ? 3 * maxValue : maxValue, samples, alpha);
+    }
+
+    private static byte[] toValues(GreyImage img, Metadata m, ThresholdRule rule) {
+        int w = img.width();
+        int h = img.height();
+        double max = img.maxValue();
+        byte[] out = new byte[w * h];
+        boolean nav2 = rule == ThresholdRule.NAV2;
+        double occ = m.occupiedThresh();
+        double free = m.freeThresh();
+        for (int j = 0; j < h; j++) {
+            int src = j * w;
+            int dst = (h - 1 - j) * w;
+            for (int x = 0; x < w; x++) {
+                int v = img.samples()[src + x];
+                boolean transparent = img.alpha() != null && (img.alpha()[src + x] & 0xFF) < 255;
+                int value;
+                if (m.mode() == Mode.RAW) {
+                    int raw = max == 255 ? v : (int) Math.round(v * 255.0 / max);
+                    value = raw <= 100 ? raw : -1;
+                } else if (transparent) {
+                    value = -1;
+                } else {
+                    double p = m.negate() ? v / max : (max - v) / max;
+                    boolean isOcc = nav2 ? p >= occ : p > occ;
+                    boolean isFree = nav2 ? p <= free : p < free;
+                    if (isOcc) {
+                        value = 100;
+                    } else if (isFree) {
+                        value = 0;
+                    } else if (m.mode() == Mode.TRINARY) {
+                        value = -1;
+                    } else if (nav2) {
+                        value = (int) Math.round((p - free) / (occ - free) * 100.0);
+                    } else {
+                        value = (int) (1 + 98 * (p - free) / (occ - free));
+                    }
+                }
+                out[dst + x] = (byte) value;
+            }
+        }
+        return out;
+    }
+
+    private static Object required(Path yaml, Map<?, ?> map, String key) {
+        if (!map.containsKey(key) || map.get(key) == null) {
+            throw new MapFormatException(yaml + ": missing key '" + key + "'");
+        }
+        return map.get(key);
+    }
+
+    private static String string(Path yaml, Map<?, ?> map, String key) {
+        Object v = required(yaml, map, key);
+        if (!(v instanceof String) || ((String) v).isEmpty()) {
+            throw new MapFormatException(yaml + ": key '" + key + "': expected a file name, got " + v);
+        }
+        return (String) v;
+    }
+
+    private static double number(Path yaml, Map<?, ?> map, String key) {
+        Object v = required(yaml, map, key);
+        if (!(v instanceof Number)) {
+            throw new MapFormatException(yaml + ": key '" + key + "': expected a number, got '" + v + "'");
+        }
+        double d = ((Number) v).doubleValue();
+        if (!Double.isFinite(d)) {
+            throw new MapFormatException(yaml + ": key '" + key + "': expected a finite number, got " + d);
+        }
+        return d;
+    }
+}

@@ -1,0 +1,290 @@
+package io.envrep.core.io;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.envrep.core.grid.CellState;
+import io.envrep.core.grid.GridGeometry;
+import io.envrep.core.grid.OccupancyGrid;
+import io.envrep.core.grid.OccupancyValues;
+import io.envrep.core.grid.Pose2D;
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.io.OutputStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import javax.imageio.ImageIO;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
+import org.junit.jupiter.params.provider.EnumSource;
+import org.junit.jupiter.params.provider.Arguments;
+import org.junit.jupiter.params.provider.MethodSource;
+import java.util.stream.Stream;
+
+class RosMapTest {
+
+    /** The six real maps, copied with their attribution into testdata/maps (tests never read ../shared). */
+    static final Path MAPS = Path.of("../testdata/maps");
+
+    @TempDir
+    Path dir;
+
+    /** Counts from testdata/maps/SOURCES.md (map_server's trinary rule with each map's own thresholds). */
+    @ParameterizedTest
+    @CsvSource({
+        "warehouse/warehouse.yaml, 1674, 1006, 1422292, 30951, 230801",
+        "depot/depot.yaml, 307, 604, 179481, 5947, 0",
+        "tb3_sandbox/tb3_sandbox.yaml, 384, 384, 7903, 870, 138683",
+        "willow_full/willow-full-0.05.yaml, 945, 1165, 549308, 13459, 538158",
+        "lse_arena/lse_arena.yaml, 60, 80, 4455, 345, 0",
+        "ten_by_ten/TenByTen.yaml, 10, 10, 78, 20, 2"})
+    void read_realMaps_giveTheRecordedCounts_underBothRules(String yaml, int rows, int cols, int free, int occupied,
+            int unknown) throws IOException {
+        for (RosMap.ThresholdRule rule : RosMap.ThresholdRule.values()) {
+            OccupancyGrid g = RosMap.read(MAPS.resolve(yaml), new RosMap.ReadOptions(rule, ReadLimits.defaults()))
+                    .grid();
+            assertEquals(rows, g.geometry().rows());
+            assertEquals(cols, g.geometry().cols());
+            assertEquals(free, g.count(CellState.FREE), rule.name());
+            assertEquals(occupied, g.count(CellState.OCCUPIED), rule.name());
+            assertEquals(unknown, g.count(CellState.UNKNOWN), rule.name());
+        }
+    }
+
+    @ParameterizedTest
+    @CsvSource({"warehouse/warehouse.yaml", "depot/depot.yaml", "tb3_sandbox/tb3_sandbox.yaml",
+        "willow_full/willow-full-0.05.yaml", "lse_arena/lse_arena.yaml", "ten_by_ten/TenByTen.yaml"})
+    void writeThenRead_isIdentityOnCells(String yaml) throws IOException {
+        RosMap.Loaded loaded = RosMap.read(MAPS.resolve(yaml));
+        Path out = dir.resolve("saved.yaml");
+        RosMap.write(loaded.grid(), out);
+        RosMap.Loaded back = RosMap.read(out);
+        assertEquals(loaded.grid(), back.grid());
+        assertEquals(0.65, back.metadata().occupiedThresh());
+        assertEquals(0.196, back.metadata().freeThresh());
+        assertEquals(loaded.metadata().origin(), back.metadata().origin());
+    }
+
+    @Test
+    void read_warehouse_hasItsOriginAndResolution() throws IOException {
+        GridGeometry g = RosMap.read(MAPS.resolve("warehouse/warehouse.yaml")).grid().geometry();
+        assertEquals(new Pose2D(-15.1, -25, 0), g.origin());
+        assertEquals(0.03, g.resolution());
+    }
+
+    /**
+     * nav2_map_server's testmap (ANCHORS 2.4): resolution 0.1, origin [2.0, 3.0, 1.0]. The image is rebuilt from
+     * the expected grid (100 as black, 0 as white, top image row = top grid row), so this checks the flip, the
+     * thresholds and that the yaw reaches the frame.
+     */
+    @Test
+    void read_testmap_matchesNav2Grid_andKeepsTheYaw() throws IOException {
+        int[][] expectedFromBottom = {
+            {0, 0, 0, 0, 0, 0, 0, 0, 0, 0},
+            {100, 100, 100, 100, 0, 0, 100, 100, 100, 0}, {100, 100, 100, 100, 0, 0, 100, 100, 100, 0},
+            {100, 0, 0, 0, 0, 0, 0, 0, 0, 0}, {100, 0, 0, 0, 0, 0, 0, 0, 0, 0},
+            {100, 0, 0, 0, 0, 0, 100, 100, 0, 0}, {100, 0, 0, 0, 0, 0, 100, 100, 0, 0},
+            {100, 0, 0, 0, 0, 0, 100, 100, 0, 0}, {100, 0, 0, 0, 0, 0, 100, 100, 0, 0},
+            {100, 0, 0, 0, 0, 0, 0, 0, 0, 0}};
+        byte[] pixels = new byte[100];
+        for (int r = 0; r < 10; r++) {
+            for (int c = 0; c < 10; c++) {
+                pixels[(9 - r) * 10 + c] = (byte) (expectedFromBottom[r][c] == 100 ? 0 : 255);
+            }
+        }
+        writePgm(dir.resolve("testmap.pgm"), pixels, 10, 10);
+        Files.writeString(dir.resolve("testmap.yaml"), "image: testmap.pgm\nresolution: 0.1\norigin: [2.0, 3.0, 1.0]\n"
+                + "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+        RosMap.Loaded m = RosMap.read(dir.resolve("testmap.yaml"));
+        for (int r = 0; r < 10; r++) {
+            for (int c = 0; c < 10; c++) {
+                assertEquals(expectedFromBottom[r][c], m.values().value(r, c), "(" + r + ", " + c + ")");
+            }
+        }
+        assertEquals(new Pose2D(2.0, 3.0, 1.0), m.values().geometry().origin());
+    }
+
+    /** ROS 1 utest with spectrum.png: 16 x 16, every grey value once, occupied 0.65, free 0.1. */
+    @ParameterizedTest
+    @EnumSource(RosMap.Mode.class)
+    void read_spectrum_givesMapServerCounts(RosMap.Mode mode) throws IOException {
+        byte[] pixels = new byte[256];
+        for (int v = 0; v < 256; v++) {
+            pixels[v] = (byte) v;
+        }
+        writePgm(dir.resolve("spectrum.pgm"), pixels, 16, 16);
+        Files.writeString(dir.resolve("spectrum.yaml"), "image: spectrum.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n"
+                + "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.1\nmode: " + mode.name().toLowerCase() + "\n");
+        byte[] v = RosMap.read(dir.resolve("spectrum.yaml")).values().copyValues();
+        int hundred = 0;
+        int zero = 0;
+        int unknown = 0;
+        int between = 0;
+        for (byte b : v) {
+            if (b == 100) {
+                hundred++;
+            } else if (b == 0) {
+                zero++;
+            } else if (b == -1) {
+                unknown++;
+            } else {
+                between++;
+            }
+        }
+        if (mode == RosMap.Mode.TRINARY) {
+            assertEquals(90, hundred);
+            assertEquals(26, zero);
+            assertEquals(140, unknown);
+        } else if (mode == RosMap.Mode.SCALE) {
+            // nav2: round((p - free) / (occ - free) * 100) turns p = 26/255 (just above free) into 0
+            assertEquals(90, hundred);
+            assertEquals(27, zero);
+            assertEquals(139, between);
+            // ROS 1 (the utest's numbers): 1 + 98 (p - free) / (occ - free) keeps all 140 in 1..99
+            byte[] ros1 = RosMap.read(dir.resolve("spectrum.yaml"), new RosMap.ReadOptions(RosMap.ThresholdRule.ROS1,
+                    ReadLimits.defaults())).values().copyValues();
+            int inside = 0;
+            for (byte b : ros1) {
+                inside += b >= 1 && b <= 99 ? 1 : 0;
+            }
+            assertEquals(140, inside);
+        } else {
+            // nav2 raw: v if 0 <= v <= 100, else -1
+            assertEquals(155, unknown);
+            assertEquals(101, hundred + zero + between);
+        }
+    }
+
+    /** At exactly p == occupied_thresh nav2 (>=) says occupied and ROS 1 (>) says unknown. */
+    @Test
+    void read_pixelExactlyOnThreshold_differsBetweenRules() throws IOException {
+        writePgm(dir.resolve("t.pgm"), new byte[] {102}, 1, 1); // p = 153 / 255 = 0.6
+        Files.writeString(dir.resolve("t.yaml"), "image: t.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 0\n"
+                + "occupied_thresh: 0.6\nfree_thresh: 0.1\n");
+        assertEquals(100, RosMap.read(dir.resolve("t.yaml")).values().value(0, 0));
+        assertEquals(-1, RosMap.read(dir.resolve("t.yaml"), new RosMap.ReadOptions(RosMap.ThresholdRule.ROS1,
+                ReadLimits.defaults())).values().value(0, 0));
+    }
+
+    @Test
+    void read_pngWithAlpha_isUnknownWhereNotOpaque_andNegateInverts() throws IOException {
+        BufferedImage img = new BufferedImage(3, 1, BufferedImage.TYPE_INT_ARGB);
+        img.setRGB(0, 0, 0xFF000000); // opaque black
+        img.setRGB(1, 0, 0x80000000); // half transparent black
+        img.setRGB(2, 0, 0xFFFFFFFF); // opaque white
+        ImageIO.write(img, "png", dir.resolve("a.png").toFile());
+        Files.writeString(dir.resolve("a.yaml"), "image: a.png\nresolution: 1\norigin: [0, 0, 0]\nnegate: false\n"
+                + "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+        OccupancyValues v = RosMap.read(dir.resolve("a.yaml")).values();
+        assertEquals(100, v.value(0, 0));
+        assertEquals(-1, v.value(0, 1));
+        assertEquals(0, v.value(0, 2));
+        Files.writeString(dir.resolve("a.yaml"), "image: a.png\nresolution: 1\norigin: [0, 0, 0]\nnegate: 1\n"
+                + "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+        assertEquals(0, RosMap.read(dir.resolve("a.yaml")).values().value(0, 0));
+    }
+
+    @Test
+    void read_plainAnd16BitPgm_decode() throws IOException {
+        Files.writeString(dir.resolve("p2.pgm"), "P2\n# plain\n2 1\n65535\n0 65535\n");
+        Files.writeString(dir.resolve("p2.yaml"), "image: p2.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 0\n"
+                + "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+        OccupancyValues v = RosMap.read(dir.resolve("p2.yaml")).values();
+        assertEquals(100, v.value(0, 0));
+        assertEquals(0, v.value(0, 1));
+        byte[] p5 = concat("P5 2 1 65535\n".getBytes(StandardCharsets.US_ASCII), new byte[] {(byte) 0xFF,
+            (byte) 0xFF, 0, 0});
+        Files.write(dir.resolve("p2.pgm"), p5);
+        v = RosMap.read(dir.resolve("p2.yaml")).values();
+        assertEquals(0, v.value(0, 0));
+        assertEquals(100, v.value(0, 1));
+    }
+
+    static Stream<Arguments> badPgms() {
+        return Stream.of(
+            Arguments.of("P5 4 4 255\n", "truncated raster: 4 x 4 at 1 byte(s) per sample needs 16 bytes after the header (byte 11), got 0"),
+            Arguments.of("P5 4 4 0\nxxxxxxxxxxxxxxxx", "maxval 0 out of range; expected 1..65535"),
+            Arguments.of("P5 4 4 70000\nxxxxxxxxxxxxxxxx", "maxval 70000 out of range; expected 1..65535"),
+            Arguments.of("P5 -4 4 255\n", "byte 3: expected width as a non-negative decimal number, got a negative number"),
+            Arguments.of("P5 0 4 255\n", "size 0 x 4 is not positive"),
+            Arguments.of("P5 99999 99999 255\n", "size 99999 x 99999 = 9999800001 cells exceeds the limit of 1000000 cells"),
+            Arguments.of("P5 4", "truncated header; expected height"),
+            Arguments.of("P7 4 4 255\n", "byte 0: not a PGM file; expected the magic number P5 or P2"),
+            Arguments.of("P2 2 1 10\n3 11\n", "byte 12: sample 11 exceeds maxval 10"),
+            Arguments.of("P2 2 1 10\n3\n", "truncated raster: got 1 of 2 samples"));
+    }
+
+    @ParameterizedTest
+    @MethodSource("badPgms")
+    void read_badPgm_isRefusedWithFileAndOffset(String pgm, String message) throws IOException {
+        Files.writeString(dir.resolve("bad.pgm"), pgm, StandardCharsets.ISO_8859_1);
+        Files.writeString(dir.resolve("bad.yaml"), "image: bad.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 0\n"
+                + "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+        MapFormatException e = assertThrows(MapFormatException.class, () -> RosMap.read(dir.resolve("bad.yaml"),
+                new RosMap.ReadOptions(RosMap.ThresholdRule.NAV2, new ReadLimits(1_000_000))));
+        assertTrue(e.getMessage().startsWith(dir.resolve("bad.pgm").toString()), e.getMessage());
+        assertTrue(e.getMessage().contains(message), e.getMessage());
+    }
+
+    static Stream<Arguments> badYamls() {
+        return Stream.of(
+            Arguments.of("resolution: 1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196", "missing key 'image'"),
+            Arguments.of("image: m.pgm\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196", "missing key 'resolution'"),
+            Arguments.of("image: m.pgm\nresolution: fine\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196", "key 'resolution': expected a number, got 'fine'"),
+            Arguments.of("image: m.pgm\nresolution: .nan\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196", "key 'resolution': expected a finite number, got NaN"),
+            Arguments.of("image: m.pgm\nresolution: -0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196", "resolution must be finite and > 0, got -0.05"),
+            Arguments.of("image: m.pgm\nresolution: 1\norigin: [0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196", "key 'origin': expected a list of 3 numbers"),
+            Arguments.of("image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 2\noccupied_thresh: 0.65\nfree_thresh: 0.196", "key 'negate': expected 0, 1, true or false, got 2"),
+            Arguments.of("image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 1.5\nfree_thresh: 0.196", "occupied_thresh must be in [0, 1], got 1.5"),
+            Arguments.of("image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.5\nfree_thresh: 0.5", "free_thresh must be below occupied_thresh"),
+            Arguments.of("image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: fuzzy", "key 'mode': expected trinary, scale or raw, got fuzzy"),
+            Arguments.of("image: [m.pgm", "not valid YAML"),
+            Arguments.of("image: gone.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196", "image 'gone.pgm' not found"));
+    }
+
+    @ParameterizedTest
+    @MethodSource("badYamls")
+    void read_badYaml_isRefusedNamingTheKey(String yaml, String message) throws IOException {
+        writePgm(dir.resolve("m.pgm"), new byte[] {0}, 1, 1);
+        Files.writeString(dir.resolve("m.yaml"), yaml);
+        MapFormatException e = assertThrows(MapFormatException.class, () -> RosMap.read(dir.resolve("m.yaml")));
+        assertTrue(e.getMessage().startsWith(dir.resolve("m.yaml").toString() + ": "), e.getMessage());
+        assertTrue(e.getMessage().contains(message), e.getMessage());
+    }
+
+    @Test
+    void writeImage_scaleAndRaw_followMapSaver() throws IOException {
+        OccupancyValues v = OccupancyValues.of(GridGeometry.of(1, 3, 1.0), new byte[] {0, 50, -1});
+        Path raw = dir.resolve("r.pgm");
+        try (OutputStream o = Files.newOutputStream(raw)) {
+            RosMap.writeImage(v, RosMap.Mode.RAW, RosMap.ImageFormat.PGM, o);
+        }
+        byte[] b = Files.readAllBytes(raw);
+        assertEquals(0, b[b.length - 3]);
+        assertEquals(50, b[b.length - 2]);
+        assertEquals(-1, b[b.length - 1]); // 255
+        Path scale = dir.resolve("s.png");
+        try (OutputStream o = Files.newOutputStream(scale)) {
+            RosMap.writeImage(v, RosMap.Mode.SCALE, RosMap.ImageFormat.PNG, o);
+        }
+        BufferedImage img = ImageIO.read(scale.toFile());
+        assertEquals(0xFFFFFFFF, img.getRGB(0, 0));
+        assertEquals(0xFF808080, img.getRGB(1, 0)); // round(255 * 0.5) = 128
+        assertEquals(0, img.getRGB(2, 0) >>> 24); // transparent
+    }
+
+    static void writePgm(Path path, byte[] pixels, int w, int h) throws IOException {
+        Files.write(path, concat(("P5\n" + w + " " + h + "\n255\n").getBytes(StandardCharsets.US_ASCII), pixels));
+    }
+
+    private static byte[] concat(byte[] a, byte[] b) {
+        byte[] c = new byte[a.length + b.length];
+        System.arraycopy(a, 0, c, 0, a.length);
+        System.arraycopy(b, 0, c, a.length, b.length);
+        return c;
+    }
+}
