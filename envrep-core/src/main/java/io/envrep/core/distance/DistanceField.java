@@ -1,8 +1,11 @@
 package io.envrep.core.distance;
 
 import io.envrep.core.grid.GridGeometry;
+import io.envrep.core.grid.Cell;
+import io.envrep.core.grid.WorldPoint;
 import java.util.Arrays;
 import java.util.Objects;
+import java.util.Optional;
 
 /**
  * An immutable distance field: for every cell, the distance from its centre to the centre of the nearest obstacle
@@ -21,11 +24,58 @@ public final class DistanceField {
     private final GridGeometry geometry;
     private final DistanceMetric metric;
     private final int[] values;
+    private final int[] features;
 
-    DistanceField(GridGeometry geometry, DistanceMetric metric, int[] values) {
+    DistanceField(GridGeometry geometry, DistanceMetric metric, int[] values, int[] features) {
         this.geometry = geometry;
         this.metric = metric;
         this.values = values;
+        this.features = features;
+    }
+
+    /**
+     * Whether this field carries the feature transform (see {@link DistanceTransform#applyWithFeatures}).
+     *
+     * @return true if {@link #nearestObstacle} is available
+     */
+    public boolean hasFeatures() {
+        return features != null;
+    }
+
+    /**
+     * One nearest obstacle cell of a cell (the feature transform, like scipy's {@code return_indices}); ties are
+     * broken deterministically.
+     *
+     * @param row row index
+     * @param col column index
+     * @return the nearest obstacle cell, or empty when the grid has no obstacle
+     * @throws IllegalStateException     if the field was computed without features
+     * @throws IndexOutOfBoundsException if the cell is outside the grid
+     */
+    public Optional<Cell> nearestObstacle(int row, int col) {
+        if (features == null) {
+            throw new IllegalStateException("this field has no feature transform; compute it with "
+                    + "DistanceTransform.applyWithFeatures");
+        }
+        int f = features[geometry.index(row, col)];
+        return f < 0 ? Optional.empty() : Optional.of(new Cell(f / geometry.cols(), f % geometry.cols()));
+    }
+
+    /**
+     * The centre of the nearest obstacle cell of the cell containing a world point.
+     *
+     * @param point a world point
+     * @return the obstacle cell centre in world coordinates, or empty if the point is outside the grid or the grid
+     *         has no obstacle
+     * @throws IllegalStateException if the field was computed without features
+     */
+    public Optional<WorldPoint> nearestObstacleCenter(WorldPoint point) {
+        Optional<Cell> cell = geometry.worldToCell(point);
+        if (cell.isEmpty()) {
+            return Optional.empty();
+        }
+        return nearestObstacle(cell.get().row(), cell.get().col())
+                .map(c -> geometry.cellCenter(c.row(), c.col()));
     }
 
     /**

@@ -123,7 +123,31 @@ public final class DistanceTransform {
         DistanceKernels.transform(options.metric(), grid.codesView(), g.rows(), g.cols(),
                 DistanceKernels.seedFlags(options.unknownCells(), true), out,
                 options.parallelism().pool().orElse(null));
-        return new DistanceField(g, options.metric(), out);
+        return new DistanceField(g, options.metric(), out, null);
+    }
+
+    /**
+     * The Euclidean distance field with its feature transform: for every cell one nearest obstacle cell, like
+     * {@code scipy.ndimage.distance_transform_edt(..., return_indices=True)}. Costs 4 more bytes per cell.
+     *
+     * @param grid the grid; not modified
+     * @return the field, with {@link DistanceField#nearestObstacle} available
+     * @throws IllegalArgumentException if the metric of these options is not Euclidean, or the grid is too large
+     */
+    public DistanceField applyWithFeatures(OccupancyGrid grid) {
+        Objects.requireNonNull(grid, "grid");
+        if (options.metric() != DistanceMetric.EUCLIDEAN) {
+            throw new IllegalArgumentException("the feature transform needs the EUCLIDEAN metric, got "
+                    + options.metric());
+        }
+        GridGeometry g = grid.geometry();
+        int[] out = new int[g.cellCount()];
+        int[] features = new int[g.cellCount()];
+        DistanceKernels.requireEuclideanFits(g.rows(), g.cols());
+        DistanceKernels.squaredEuclidean(grid.codesView(), g.rows(), g.cols(),
+                DistanceKernels.seedFlags(options.unknownCells(), true), out, features,
+                options.parallelism().pool().orElse(null));
+        return new DistanceField(g, options.metric(), out, features);
     }
 
     /**

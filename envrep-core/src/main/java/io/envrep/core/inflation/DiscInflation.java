@@ -1,6 +1,5 @@
 package io.envrep.core.inflation;
 
-import io.envrep.core.distance.DistanceMetric;
 import io.envrep.core.grid.CellState;
 import io.envrep.core.grid.OccupancyGrid;
 import io.envrep.core.sdf.SignedDistanceField;
@@ -101,8 +100,8 @@ public final class DiscInflation {
             radiusCells += Math.sqrt(0.5);
         }
         boolean closed = options.rule() == CollisionRule.CLOSED;
-        // Stored values are signed squared cells (Euclidean) or signed cells (brushfire); compare like with like.
-        double threshold = sdf.metric() == DistanceMetric.EUCLIDEAN ? radiusCells * radiusCells : radiusCells;
+        // Compare the stored integers with the radius on their own scale (squared, or linear for brushfire).
+        double threshold = sdf.storedScaleOf(radiusCells);
         int[] values = sdf.storedValuesView();
         byte[] src = grid.codesView();
         OccupancyGrid.Builder b = OccupancyGrid.builder(grid.geometry());

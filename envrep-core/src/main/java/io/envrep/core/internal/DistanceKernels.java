@@ -55,14 +55,8 @@ public final class DistanceKernels {
             ForkJoinPool pool) {
         switch (metric) {
             case EUCLIDEAN:
-                long r = rows - 1L;
-                long c = cols - 1L;
-                if (r * r + c * c > Integer.MAX_VALUE) {
-                    throw new IllegalArgumentException("grid of " + rows + " x " + cols
-                            + " cells is too large for exact squared distances in an int: (rows-1)^2 + (cols-1)^2 "
-                            + "must be <= " + Integer.MAX_VALUE + ", got " + (r * r + c * c));
-                }
-                squaredEuclidean(codes, rows, cols, seed, out, pool);
+                requireEuclideanFits(rows, cols);
+                squaredEuclidean(codes, rows, cols, seed, out, null, pool);
                 break;
             case MANHATTAN:
                 manhattan(codes, rows, cols, seed, out);
@@ -77,23 +71,60 @@ public final class DistanceKernels {
 
     /**
      * Exact squared Euclidean distance transform, in squared cells (integers), by the separable algorithm of
-     * Meijster, Roerdink and Hesselink (2000): a column pass computing the vertical distance to the nearest seed,
-     * then a row pass taking the lower envelope of parabolas with the integer separator
-     * {@code Sep(i, u) = (u^2 - i^2 + g(u)^2 - g(i)^2) div (2 (u - i))}. O(rows * cols) time; scratch of
-     * {@code 3 * cols} ints per worker, allocated once and reused for every row.
+     * Meijster, Roerdink and Hesselink (2000): a column pass computing the vertical distance g to the nearest seed,
+     * then a row pass taking the lower envelope of the parabolas {@code (x - s)^2 + g(s)^2} with the integer
+     * separator {@code Sep(i, u) = (u^2 - i^2 + f(u) - f(i)) div (2 (u - i))}. O(rows * cols) time; scratch of a
+     * few {@code cols}-sized int arrays per worker, allocated once and reused for every row.
      *
      * <p>With a pool, the column pass runs in bands of columns and the row pass in bands of rows, one task per band.
      * Every cell is computed by exactly one task with the same integer arithmetic, so the result is identical to
      * the sequential one.
      *
+     * @param codes    cell codes, row-major; not modified
+     * @param rows     number of rows
+     * @param cols     number of columns
+     * @param seed     256 flags, indexed by unsigned code; not modified
+     * @param out      squared distances; modified (overwritten)
+     * @param features if not null, receives for every cell the row-major index of one nearest seed (ties: the
+     *                 seed the envelope meets first, and of two seeds in one column the lower row); modified
+     * @param pool     the pool to run bands in, or null to run sequentially
+     */
+    public static void squaredEuclidean(byte[] codes, int rows, int cols, boolean[] seed, int[] out, int[] features,
+            ForkJoinPool pool) {
+        final int none = rows;
+        Bands.run(pool, cols, COLUMN_BAND, (c0, c1) -> verticalDistances(codes, rows, cols, seed, out, c0, c1));
+        if (!anyColumnHasSeed(out, cols, none)) {
+            java.util.Arrays.fill(out, NO_SEED);
+            if (features != null) {
+                java.util.Arrays.fill(features, -1);
+            }
+            return;
+        }
+        Bands.run(pool, rows, Math.max(1, ROW_BAND_CELLS / cols),
+                (r0, r1) -> euclideanRows(codes, rows, cols, seed, out, features, r0, r1));
+    }
+
+    /**
+     * Exact squared distance from every cell centre to the nearest seed cell's closed square (the border
+     * convention of grid_map_sdf: per axis {@code max(|d| - 0.5, 0)}), stored as 4 times the squared distance in
+     * cells so that it stays an integer: a 4-neighbour of a seed gets 1 (0.5 cells), a diagonal neighbour 2, a seed
+     * 0.
+     *
+     * <p>Algorithm: the column pass gives the vertical centre distance g, hence the doubled vertical border
+     * distance {@code G = max(2 g - 1, 0)}. In doubled coordinates the horizontal term from column s to column u
+     * is {@code (2 |u - s| - 1)^2} for {@code u != s}, a parabola about {@code 2 s + 1} (u right of s) or
+     * {@code 2 s - 1} (left of s), and 0 for {@code u == s}. So each row is the lower envelope of parabolas on a
+     * doubled axis of {@code 2 cols + 1} points, evaluated at the cell centres, and the minimum with the column's own
+     * {@code G(u)^2}. Exact, O(rows * cols).
+     *
      * @param codes cell codes, row-major; not modified
      * @param rows  number of rows
      * @param cols  number of columns
      * @param seed  256 flags, indexed by unsigned code; not modified
-     * @param out   squared distances; modified (overwritten)
+     * @param out   4 x squared border distances; modified (overwritten)
      * @param pool  the pool to run bands in, or null to run sequentially
      */
-    public static void squaredEuclidean(byte[] codes, int rows, int cols, boolean[] seed, int[] out,
+    public static void quadrupledSquaredBorder(byte[] codes, int rows, int cols, boolean[] seed, int[] out,
             ForkJoinPool pool) {
         final int none = rows;
         Bands.run(pool, cols, COLUMN_BAND, (c0, c1) -> verticalDistances(codes, rows, cols, seed, out, c0, c1));
@@ -101,13 +132,49 @@ public final class DistanceKernels {
             java.util.Arrays.fill(out, NO_SEED);
             return;
         }
-        Bands.run(pool, rows, Math.max(1, ROW_BAND_CELLS / cols), (r0, r1) -> lowerEnvelopes(out, cols, none, r0, r1));
+        Bands.run(pool, rows, Math.max(1, ROW_BAND_CELLS / cols), (r0, r1) -> borderRows(out, cols, none, r0, r1));
+    }
+
+    /**
+     * Checks that exact squared Euclidean distances fit in an int.
+     *
+     * @param rows number of rows
+     * @param cols number of columns
+     * @throws IllegalArgumentException if {@code (rows-1)^2 + (cols-1)^2} exceeds {@code Integer.MAX_VALUE}
+     */
+    public static void requireEuclideanFits(int rows, int cols) {
+        long r = rows - 1L;
+        long c = cols - 1L;
+        if (r * r + c * c > Integer.MAX_VALUE) {
+            throw new IllegalArgumentException("grid of " + rows + " x " + cols
+                    + " cells is too large for exact squared distances in an int: (rows-1)^2 + (cols-1)^2 "
+                    + "must be <= " + Integer.MAX_VALUE + ", got " + (r * r + c * c));
+        }
+    }
+
+    /**
+     * Checks that the border transform's quadrupled squared distances fit in an int.
+     *
+     * @param rows number of rows
+     * @param cols number of columns
+     * @throws IllegalArgumentException if {@code (2 rows)^2 + (2 cols)^2} exceeds {@code Integer.MAX_VALUE}
+     */
+    public static void requireBorderFits(int rows, int cols) {
+        long r = 2L * rows;
+        long c = 2L * cols + 1;
+        if (r * r + c * c > Integer.MAX_VALUE) {
+            throw new IllegalArgumentException("grid of " + rows + " x " + cols
+                    + " cells is too large for exact border distances in an int: (2 rows)^2 + (2 cols + 1)^2 must be"
+                    + " <= " + Integer.MAX_VALUE + ", got " + (r * r + c * c));
+        }
     }
 
     /** Columns per band of the parallel column pass. */
     private static final int COLUMN_BAND = 256;
     /** Cells per band of the parallel row pass. */
     private static final int ROW_BAND_CELLS = 1 << 16;
+    /** Marks a position without a parabola in {@link #buildEnvelope}. */
+    private static final int ABSENT = Integer.MAX_VALUE;
 
     /**
      * Column pass over columns {@code [c0, c1)}: distance in rows to the nearest seed in the same column; {@code rows}
@@ -139,54 +206,117 @@ public final class DistanceKernels {
         }
     }
 
-    /** Row pass over rows {@code [r0, r1)}: lower envelope of the parabolas (x - s)^2 + g(s)^2, s with a seed. */
-    private static void lowerEnvelopes(int[] out, int cols, int none, int r0, int r1) {
+    /**
+     * Lower envelope of the parabolas {@code (x - q)^2 + f[q]} over the positions q in {@code [0, n)} with
+     * {@code f[q] != ABSENT} (Meijster's scan with the integer separator).
+     *
+     * @param f     heights; not modified
+     * @param n     number of positions
+     * @param site  receives the envelope's parabolas left to right; modified
+     * @param start receives the first position each parabola is lowest at; modified
+     * @return the index of the last parabola, or -1 if there is none
+     */
+    private static int buildEnvelope(int[] f, int n, int[] site, int[] start) {
+        int k = -1;
+        for (int u = 0; u < n; u++) {
+            int fu = f[u];
+            if (fu == ABSENT) {
+                continue;
+            }
+            while (k >= 0) {
+                int s = site[k];
+                long t = start[k];
+                if ((t - s) * (t - s) + f[s] > (t - u) * (t - u) + fu) {
+                    k--;
+                } else {
+                    break;
+                }
+            }
+            if (k < 0) {
+                k = 0;
+                site[0] = u;
+                start[0] = 0;
+            } else {
+                int s = site[k];
+                long num = (long) u * u - (long) s * s + fu - (long) f[s];
+                long w = 1 + Math.floorDiv(num, 2L * (u - s));
+                if (w < n) {
+                    k++;
+                    site[k] = u;
+                    start[k] = (int) w;
+                }
+            }
+        }
+        return k;
+    }
+
+    /** Row pass of the Euclidean transform over rows {@code [r0, r1)}, with optional feature indices. */
+    private static void euclideanRows(byte[] codes, int rows, int cols, boolean[] seed, int[] out, int[] features,
+            int r0, int r1) {
+        final int none = rows;
+        int[] f = new int[cols];
         int[] g = new int[cols];
         int[] site = new int[cols];
         int[] start = new int[cols];
         for (int r = r0; r < r1; r++) {
             int offset = r * cols;
-            System.arraycopy(out, offset, g, 0, cols);
-            int k = -1;
-            for (int u = 0; u < cols; u++) {
-                int gu = g[u];
-                if (gu == none) {
-                    continue;
-                }
-                long gu2 = (long) gu * gu;
-                while (k >= 0) {
-                    int s = site[k];
-                    int t = start[k];
-                    long fs = (long) (t - s) * (t - s) + (long) g[s] * g[s];
-                    long fu = (long) (t - u) * (t - u) + gu2;
-                    if (fs > fu) {
-                        k--;
-                    } else {
-                        break;
-                    }
-                }
-                if (k < 0) {
-                    k = 0;
-                    site[0] = u;
-                    start[0] = 0;
-                } else {
-                    int s = site[k];
-                    long num = (long) u * u - (long) s * s + gu2 - (long) g[s] * g[s];
-                    long w = 1 + Math.floorDiv(num, 2L * (u - s));
-                    if (w < cols) {
-                        k++;
-                        site[k] = u;
-                        start[k] = (int) w;
-                    }
-                }
+            for (int c = 0; c < cols; c++) {
+                int gc = out[offset + c];
+                g[c] = gc;
+                f[c] = gc == none ? ABSENT : gc * gc;
             }
+            int k = buildEnvelope(f, cols, site, start);
             for (int u = cols - 1; u >= 0; u--) {
                 int s = site[k];
                 int dx = u - s;
-                out[offset + u] = dx * dx + g[s] * g[s];
+                out[offset + u] = dx * dx + f[s];
+                if (features != null) {
+                    // the nearest seed in column s is g rows above or below; prefer the lower row index
+                    int up = r - g[s];
+                    int seedRow = up >= 0 && seed[codes[up * cols + s] & 0xFF] ? up : r + g[s];
+                    features[offset + u] = seedRow * cols + s;
+                }
                 if (u == start[k]) {
                     k--;
                 }
+            }
+        }
+    }
+
+    /** Row pass of the border transform over rows {@code [r0, r1)}: see {@link #quadrupledSquaredBorder}. */
+    private static void borderRows(int[] out, int cols, int none, int r0, int r1) {
+        int n = 2 * cols + 1;
+        int[] f = new int[n];
+        int[] own = new int[cols];
+        int[] site = new int[n];
+        int[] start = new int[n];
+        for (int r = r0; r < r1; r++) {
+            int offset = r * cols;
+            java.util.Arrays.fill(f, ABSENT);
+            for (int s = 0; s < cols; s++) {
+                int g = out[offset + s];
+                if (g == none) {
+                    own[s] = ABSENT;
+                    continue;
+                }
+                int big = Math.max(2 * g - 1, 0);
+                int h = big * big;
+                own[s] = h;
+                // the parabola for columns left of s sits at doubled position 2s - 1, shifted by one: 2s;
+                // the one for columns right of s at 2s + 1, shifted: 2s + 2
+                f[2 * s] = Math.min(f[2 * s], h);
+                f[2 * s + 2] = Math.min(f[2 * s + 2], h);
+            }
+            int k = buildEnvelope(f, n, site, start);
+            // evaluate at the doubled, shifted cell centres x = 2u + 1, right to left
+            for (int u = cols - 1; u >= 0; u--) {
+                int x = 2 * u + 1;
+                while (start[k] > x) {
+                    k--;
+                }
+                int s = site[k];
+                int d = (x - s) * (x - s) + f[s];
+                out[offset + u] = Math.min(d, own[u]);
             }
         }
     }
