@@ -15,6 +15,7 @@ module io.envrep.core {
     exports io.envrep.core.distance;
     exports io.envrep.core.sdf;
     exports io.envrep.core.inflation;
+    exports io.envrep.core.costmap;
     exports io.envrep.core.io;
     exports io.envrep.core.picture;
 }

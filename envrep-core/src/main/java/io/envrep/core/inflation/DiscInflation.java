@@ -1,6 +1,11 @@
 package io.envrep.core.inflation;
 
+import io.envrep.core.distance.DistanceTransform;
+import io.envrep.core.distance.UnknownCells;
 import io.envrep.core.grid.CellState;
+import io.envrep.core.grid.GridGeometry;
+import io.envrep.core.internal.DilationKernel;
+import io.envrep.core.internal.DistanceKernels;
 import io.envrep.core.grid.OccupancyGrid;
 import io.envrep.core.sdf.SignedDistanceField;
 import java.util.Objects;
@@ -63,6 +68,56 @@ public final class DiscInflation {
     }
 
     private DiscInflation() {
+    }
+
+    /**
+     * Inflates a grid directly, with the seed's rule and unknown cells counted as obstacles.
+     *
+     * @param grid         the grid; not modified
+     * @param radiusMeters the robot radius in metres
+     * @return the inflated grid, identical to {@code inflate(grid, SignedDistanceField.compute(grid), radius)}
+     * @throws IllegalArgumentException if the radius is invalid
+     */
+    public static OccupancyGrid inflate(OccupancyGrid grid, double radiusMeters) {
+        return inflate(grid, Options.ofRadius(radiusMeters), UnknownCells.OCCUPIED);
+    }
+
+    /**
+     * Inflates a grid directly, without a signed distance field when the disc is small. The result is identical
+     * to {@code inflate(grid, SignedDistanceField.compute(grid, Options.of(EUCLIDEAN) with unknownCells), options)}.
+     *
+     * <p>DESIGN NOTE: for discs up to {@link DilationKernel#MAX_HALF_WIDTH} cells wide this runs the windowed
+     * dilation kernel: the horizontal obstacle distance of each row (one byte per cell) compared against the disc's
+     * half-width at each row offset, {@code O(cells * (2R + 1))} byte operations and no square roots. Larger discs
+     * go through the exact EDT ({@code O(cells)}, 8 bytes per cell). The measured crossover and the comparison
+     * with OpenCV's {@code cv2.dilate} are in {@code docs/benchmarks.md}.
+     *
+     * @param grid         the grid; not modified
+     * @param options      radius, rule and margin
+     * @param unknownCells whether unknown cells are obstacles
+     * @return the inflated grid
+     */
+    public static OccupancyGrid inflate(OccupancyGrid grid, Options options, UnknownCells unknownCells) {
+        Objects.requireNonNull(grid, "grid");
+        Objects.requireNonNull(options, "options");
+        Objects.requireNonNull(unknownCells, "unknownCells");
+        double radiusCells = radiusCells(options.radiusMeters(), grid.geometry().resolution());
+        if (options.conservative()) {
+            radiusCells += Math.sqrt(0.5);
+        }
+        boolean closed = options.rule() == CollisionRule.CLOSED;
+        int[] halfWidths = DilationKernel.halfWidths(radiusCells * radiusCells, closed);
+        if (halfWidths.length > DilationKernel.MAX_HALF_WIDTH + 1 || (halfWidths.length > 0
+                && halfWidths[0] > DilationKernel.MAX_HALF_WIDTH)) {
+            SignedDistanceField sdf = SignedDistanceField.compute(grid,
+                    DistanceTransform.Options.DEFAULT.withUnknownCells(unknownCells));
+            return inflate(grid, sdf, options);
+        }
+        GridGeometry g = grid.geometry();
+        OccupancyGrid.Builder b = OccupancyGrid.builder(g);
+        DilationKernel.dilate(grid.codesView(), g.rows(), g.cols(), DistanceKernels.seedFlags(unknownCells, true),
+                halfWidths, b.codesView(), (byte) CellState.OCCUPIED.code());
+        return b.build();
     }
 
     /**

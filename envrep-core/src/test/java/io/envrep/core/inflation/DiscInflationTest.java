@@ -8,6 +8,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import io.envrep.core.distance.DistanceField;
 import io.envrep.core.distance.DistanceTransform;
 import io.envrep.core.distance.RandomGrids;
+import io.envrep.core.distance.UnknownCells;
 import io.envrep.core.grid.CellState;
 import io.envrep.core.grid.GridGeometry;
 import io.envrep.core.grid.OccupancyGrid;
@@ -89,6 +90,34 @@ class DiscInflationTest {
                 assertTrue(Math.abs(dp - dq) <= dist + 1e-12);
             }
         }
+    }
+
+    /** The windowed kernel (no SDF) gives exactly the SDF rule, for every rule, margin and unknown-cell choice. */
+    @Property(tries = 300, seed = "20261301")
+    void inflateDirect_equalsInflateFromSdf(@ForAll("gridsWithUnknown") OccupancyGrid grid,
+            @ForAll @IntRange(min = 0, max = 400) int radiusThousandths, @ForAll boolean closed,
+            @ForAll boolean conservative, @ForAll boolean unknownIsObstacle) {
+        UnknownCells unknown = unknownIsObstacle ? UnknownCells.OCCUPIED : UnknownCells.FREE;
+        DiscInflation.Options o = new DiscInflation.Options(radiusThousandths / 1000.0,
+                closed ? CollisionRule.CLOSED : CollisionRule.OPEN, conservative);
+        SignedDistanceField sdf = SignedDistanceField.compute(grid,
+                DistanceTransform.Options.DEFAULT.withUnknownCells(unknown));
+        assertEquals(DiscInflation.inflate(grid, sdf, o), DiscInflation.inflate(grid, o, unknown));
+    }
+
+    @Test
+    void inflateDirect_hugeRadius_fallsBackToTheSdfAndAgrees() {
+        OccupancyGrid grid = RandomGrids.random(new Random(5), 40, 600, 0.001, 0.0);
+        DiscInflation.Options o = DiscInflation.Options.ofRadius(300 * RES);
+        assertEquals(DiscInflation.inflate(grid, SignedDistanceField.compute(grid), o),
+                DiscInflation.inflate(grid, o, UnknownCells.OCCUPIED));
+    }
+
+    @Provide
+    Arbitrary<OccupancyGrid> gridsWithUnknown() {
+        return Combinators.combine(Arbitraries.integers().between(1, 25), Arbitraries.integers().between(1, 25),
+                Arbitraries.doubles().between(0.0, 0.3), Arbitraries.longs())
+                .as((rows, cols, density, seed) -> RandomGrids.random(new Random(seed), rows, cols, density, 0.1));
     }
 
     /** Regression for the floating-point trap: 0.30 / 0.05 = 5.999999999999999 in double. */

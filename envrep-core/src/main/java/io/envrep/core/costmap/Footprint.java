@@ -1,0 +1,107 @@
+package io.envrep.core.costmap;
+
+import io.envrep.core.grid.WorldPoint;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+
+/**
+ * A robot footprint: a polygon in the robot frame (metres, x forward), as nav2's {@code footprint} parameter.
+ *
+ * @param vertices at least 3 vertices, in order
+ */
+public record Footprint(List<WorldPoint> vertices) {
+
+    /** The number of vertices of a footprint made from a radius (nav2 makeFootprintFromRadius). */
+    public static final int RADIUS_VERTICES = 16;
+
+    /**
+     * Validates and copies the vertices.
+     *
+     * @param vertices the component of the same name
+     * @throws IllegalArgumentException if there are fewer than 3 vertices
+     */
+    public Footprint {
+        vertices = List.copyOf(Objects.requireNonNull(vertices, "vertices"));
+        if (vertices.size() < 3) {
+            throw new IllegalArgumentException("footprint must have at least 3 vertices, got " + vertices.size());
+        }
+    }
+
+    /**
+     * nav2's footprint for {@code robot_radius}: 16 vertices {@code (r cos(2 pi i / 16), r sin(2 pi i / 16))}.
+     *
+     * @param radiusMeters the radius, finite and {@code > 0}
+     * @return the footprint
+     * @throws IllegalArgumentException if the radius is not finite and positive
+     */
+    public static Footprint ofRadius(double radiusMeters) {
+        if (!(radiusMeters > 0) || !Double.isFinite(radiusMeters)) {
+            throw new IllegalArgumentException("robot radius must be finite and > 0 m, got " + radiusMeters);
+        }
+        List<WorldPoint> v = new ArrayList<>();
+        for (int i = 0; i < RADIUS_VERTICES; i++) {
+            double angle = i * 2 * Math.PI / RADIUS_VERTICES;
+            v.add(new WorldPoint(radiusMeters * Math.cos(angle), radiusMeters * Math.sin(angle)));
+        }
+        return new Footprint(v);
+    }
+
+    /**
+     * nav2's {@code padFootprint}: every vertex moves by {@code (sign0(x) pad, sign0(y) pad)}, sign0(0) = 0.
+     *
+     * @param paddingMeters the padding, finite (nav2's default is 0.01)
+     * @return the padded footprint
+     * @throws IllegalArgumentException if the padding is not finite
+     */
+    public Footprint padded(double paddingMeters) {
+        if (!Double.isFinite(paddingMeters)) {
+            throw new IllegalArgumentException("footprint padding must be finite, got " + paddingMeters);
+        }
+        List<WorldPoint> v = new ArrayList<>();
+        for (WorldPoint p : vertices) {
+            v.add(new WorldPoint(p.x() + Math.signum(p.x()) * paddingMeters, p.y() + Math.signum(p.y()) * paddingMeters));
+        }
+        return new Footprint(v);
+    }
+
+    /**
+     * nav2's inscribed radius: the minimum over the vertices and edges of the distance from the robot origin
+     * (calculateMinAndMaxDistances; edges by true point-to-segment distance).
+     *
+     * @return metres
+     */
+    public double inscribedRadius() {
+        return extremeDistance(true);
+    }
+
+    /**
+     * nav2's circumscribed radius: the maximum of the same distances.
+     *
+     * @return metres
+     */
+    public double circumscribedRadius() {
+        return extremeDistance(false);
+    }
+
+    private double extremeDistance(boolean min) {
+        double best = min ? Double.POSITIVE_INFINITY : 0;
+        int n = vertices.size();
+        for (int i = 0; i < n; i++) {
+            WorldPoint a = vertices.get(i);
+            WorldPoint b = vertices.get((i + 1) % n);
+            double vertex = Math.hypot(a.x(), a.y());
+            double edge = distanceToSegment(a, b);
+            best = min ? Math.min(best, Math.min(vertex, edge)) : Math.max(best, Math.max(vertex, edge));
+        }
+        return best;
+    }
+
+    private static double distanceToSegment(WorldPoint a, WorldPoint b) {
+        double dx = b.x() - a.x();
+        double dy = b.y() - a.y();
+        double len2 = dx * dx + dy * dy;
+        double t = len2 == 0 ? 0 : Math.max(0, Math.min(1, -(a.x() * dx + a.y() * dy) / len2));
+        return Math.hypot(a.x() + t * dx, a.y() + t * dy);
+    }
+}
