@@ -44,6 +44,12 @@ final class AtomicOutputs {
      * @throws CliException FAILED if any write or rename fails (nothing is left behind)
      */
     List<Path> commit() {
+        for (Path target : outputs.keySet()) {
+            Path parent = target.toAbsolutePath().getParent();
+            if (parent != null && !Files.isDirectory(parent)) {
+                prepareFolder(parent, target.toString());
+            }
+        }
         Map<Path, Path> temps = new LinkedHashMap<>();
         try {
             for (Map.Entry<Path, Content> e : outputs.entrySet()) {
@@ -72,6 +78,23 @@ final class AtomicOutputs {
             }
             throw new CliException(CliException.FAILED, "cannot write output: " + ex, ex);
         }
+    }
+
+    /**
+     * Refuses outputs that would overwrite an input.
+     *
+     * @param inputs the files the command read
+     * @return this
+     * @throws CliException USAGE if an output is one of the inputs
+     */
+    AtomicOutputs refuseOverwriting(List<Path> inputs) {
+        List<Path> in = MapFiles.normalised(inputs);
+        for (Path target : outputs.keySet()) {
+            if (in.contains(target.toAbsolutePath().normalize())) {
+                throw new CliException(CliException.USAGE, target + ": refusing to write over an input file");
+            }
+        }
+        return this;
     }
 
     /**

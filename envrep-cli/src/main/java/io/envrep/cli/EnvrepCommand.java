@@ -8,6 +8,7 @@ import picocli.CommandLine.Command;
 @Command(name = "envrep", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         description = "Environment representations for mobile robots: occupancy grids, distance fields, "
                 + "signed distance fields and inflation.",
-        subcommands = {DemoCommand.class, picocli.CommandLine.HelpCommand.class})
+        subcommands = {DemoCommand.class, InfoCommand.class, ConvertCommand.class, SdfCommand.class,
+            InflateCommand.class, CostmapCommand.class, picocli.CommandLine.HelpCommand.class})
 final class EnvrepCommand {
 }

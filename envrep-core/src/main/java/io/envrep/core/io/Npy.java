@@ -33,6 +33,8 @@ public final class Npy {
         UINT8("|u1", 1),
         /** {@code |i1}. */
         INT8("|i1", 1),
+        /** {@code <i4} (read only: exact squared distances in golden files). */
+        INT32("<i4", 4),
         /** {@code <f8}. */
         FLOAT64("<f8", 8);
 
@@ -52,7 +54,7 @@ public final class Npy {
      * @param rows  the first dimension
      * @param cols  the second dimension
      * @param bytes the elements, row-major, as bytes ({@code INT8}/{@code UINT8}); null for {@code FLOAT64}
-     * @param doubles the elements, row-major ({@code FLOAT64}); null otherwise
+     * @param doubles the elements, row-major ({@code FLOAT64} and {@code INT32}, exactly); null otherwise
      */
     public record Array(DType dtype, int rows, int cols, byte[] bytes, double[] doubles) {
     }
@@ -98,7 +100,7 @@ public final class Npy {
      * @throws IOException if writing fails
      */
     public static void writeBytes(byte[] data, int rows, int cols, DType dtype, OutputStream out) throws IOException {
-        if (dtype == DType.FLOAT64 || (long) rows * cols != data.length) {
+        if (dtype.size != 1 || (long) rows * cols != data.length) {
             throw new IllegalArgumentException("expected " + rows + " x " + cols + " one-byte elements, got "
                     + data.length + " of " + dtype);
         }
@@ -199,7 +201,7 @@ public final class Npy {
         }
         if (dtype == null) {
             throw new MapFormatException(source + ": header: dtype '" + descr + "' is not supported; expected |u1 "
-                    + "(uint8 grid or costs), |i1 (int8 ROS values) or <f8 (float64 field)");
+                    + "(uint8 grid or costs), |i1 (int8 ROS values), <i4 (int32) or <f8 (float64 field)");
         }
         limits.check(source + ": header", shape[1], shape[0]);
         int rows = (int) shape[0];
@@ -211,11 +213,11 @@ public final class Npy {
                     + need + " bytes after byte " + bodyStart + ", got " + (data.length - bodyStart));
         }
         int count = rows * cols;
-        if (dtype == DType.FLOAT64) {
+        if (dtype == DType.FLOAT64 || dtype == DType.INT32) {
             ByteBuffer b = ByteBuffer.wrap(data, (int) bodyStart, (int) need).order(ByteOrder.LITTLE_ENDIAN);
             double[] v = new double[count];
             for (int i = 0; i < count; i++) {
-                v[fortran ? transposed(i, rows, cols) : i] = b.getDouble();
+                v[fortran ? transposed(i, rows, cols) : i] = dtype == DType.INT32 ? b.getInt() : b.getDouble();
             }
             return new Array(dtype, rows, cols, null, v);
         }
@@ -250,8 +252,8 @@ public final class Npy {
             }
         }
         if (a.dtype() != DType.UINT8) {
-            throw new MapFormatException(source + ": a float64 array is a field, not a grid; expected uint8 cells "
-                    + "(1 occupied, 0 free, 255 unknown) or int8 ROS values");
+            throw new MapFormatException(source + ": a " + a.dtype().descr + " array is a field, not a grid; expected "
+                    + "uint8 cells (1 occupied, 0 free, 255 unknown) or int8 ROS values");
         }
         for (int i = 0; i < a.bytes().length; i++) {
             int c = a.bytes()[i] & 0xFF;

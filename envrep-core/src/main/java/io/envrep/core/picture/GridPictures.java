@@ -105,6 +105,45 @@ public final class GridPictures {
     }
 
     /**
+     * nav2 cost picture: free white, decaying costs 1..252 from light yellow to dark red, inscribed (253) cyan,
+     * lethal (254) black, unknown (255) grey.
+     *
+     * @param costs         the costs; not modified
+     * @param pixelsPerCell pixels per cell side, 1..64
+     * @return the picture
+     * @throws IllegalArgumentException if pixelsPerCell is out of range
+     */
+    public static BufferedImage costs(io.envrep.core.costmap.CostGrid costs, int pixelsPerCell) {
+        Objects.requireNonNull(costs, "costs");
+        GridGeometry g = costs.geometry();
+        BufferedImage image = newImage(g.cols(), g.rows(), pixelsPerCell);
+        byte[] c = costs.costsView();
+        for (int r = 0; r < g.rows(); r++) {
+            for (int col = 0; col < g.cols(); col++) {
+                int v = c[r * g.cols() + col] & 0xFF;
+                int rgb;
+                if (v == 0) {
+                    rgb = WHITE;
+                } else if (v == 253) {
+                    rgb = 0x00B0D0;
+                } else if (v == 254) {
+                    rgb = BLACK;
+                } else if (v == 255) {
+                    rgb = GREY;
+                } else {
+                    double t = (v - 1) / 251.0;
+                    int red = (int) Math.round(255 - 115 * t);
+                    int green = (int) Math.round(240 * (1 - t));
+                    int blue = (int) Math.round(160 * (1 - t));
+                    rgb = (red << 16) | (green << 8) | blue;
+                }
+                paintCell(image, g, r, col, pixelsPerCell, 0, rgb);
+            }
+        }
+        return image;
+    }
+
+    /**
      * Signed distance picture with its colour bar.
      *
      * @param sdf           the field; not modified

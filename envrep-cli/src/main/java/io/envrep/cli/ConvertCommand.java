@@ -1,0 +1,45 @@
+package io.envrep.cli;
+
+import io.envrep.core.io.RosMap;
+import java.nio.file.Path;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
+/** {@code envrep convert IN OUT}: between map formats. */
+@Command(name = "convert", mixinStandardHelpOptions = true,
+        description = "Converts a map between formats, chosen by the file extensions (.yaml, .npy, .csv, .json; "
+                + ".png writes a picture).")
+final class ConvertCommand implements Callable<Integer> {
+
+    @Parameters(index = "0", paramLabel = "IN", description = "the map to read")
+    private Path in;
+
+    @Parameters(index = "1", paramLabel = "OUT", description = "the file to write")
+    private Path out;
+
+    @Mixin
+    private MapInput input;
+
+    @Option(names = "--mode", defaultValue = "TRINARY", paramLabel = "MODE",
+            description = "for .yaml output: trinary (map_saver, default), scale or raw")
+    private RosMap.Mode mode;
+
+    @Option(names = "--image-format", defaultValue = "PGM", paramLabel = "FORMAT",
+            description = "for .yaml output: pgm (default) or png")
+    private RosMap.ImageFormat imageFormat;
+
+    @Option(names = "--verbose", description = "print stack traces with errors")
+    private boolean verbose;
+
+    @Override
+    public Integer call() {
+        MapFiles.Loaded map = MapFiles.read(in, input);
+        AtomicOutputs outputs = new AtomicOutputs();
+        MapFiles.addGrid(outputs, out, map.values(), mode, imageFormat);
+        outputs.refuseOverwriting(map.files()).commit();
+        return 0;
+    }
+}

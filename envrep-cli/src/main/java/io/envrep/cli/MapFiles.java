@@ -1,0 +1,143 @@
+package io.envrep.cli;
+
+import io.envrep.core.grid.GridGeometry;
+import io.envrep.core.grid.OccupancyGrid;
+import io.envrep.core.grid.OccupancyValues;
+import io.envrep.core.io.Npy;
+import io.envrep.core.io.RosMap;
+import io.envrep.core.io.SeedCsv;
+import io.envrep.core.picture.GridPictures;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.OutputStreamWriter;
+import java.io.Reader;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+
+/**
+ * Map files by extension (CLI.md's format table): reading {@code .yaml}, {@code .npy}, {@code .csv},
+ * {@code .json}; writing those and {@code .png} pictures, through {@link AtomicOutputs}.
+ */
+final class MapFiles {
+
+    /** A map as read: its ROS values (exact for scale and raw maps) and the files it came from. */
+    record Loaded(OccupancyValues values, List<Path> files) {
+        OccupancyGrid grid() {
+            return values.toGrid();
+        }
+    }
+
+    private MapFiles() {
+    }
+
+    static String extension(Path p) {
+        String name = p.getFileName().toString().toLowerCase(Locale.ROOT);
+        int dot = name.lastIndexOf('.');
+        return dot < 0 ? "" : name.substring(dot + 1);
+    }
+
+    static Loaded read(Path path, MapInput in) {
+        String ext = extension(path);
+        try {
+            switch (ext) {
+                case "yaml":
+                case "yml": {
+                    RosMap.Loaded m = RosMap.read(path, new RosMap.ReadOptions(in.rule, in.limits()));
+                    Path image = path.toAbsolutePath().getParent().resolve(m.metadata().image());
+                    return new Loaded(m.values(), List.of(path, image));
+                }
+                case "npy": {
+                    OccupancyGrid g = Npy.readGrid(Files.readAllBytes(path), path.toString(), in.limits(),
+                            requireResolution(in, path), in.origin);
+                    return new Loaded(OccupancyValues.of(g), List.of(path));
+                }
+                case "csv": {
+                    double res = requireResolution(in, path);
+                    try (Reader r = Files.newBufferedReader(path, StandardCharsets.US_ASCII)) {
+                        return new Loaded(OccupancyValues.of(SeedCsv.readGrid(r, path.toString(), res, in.origin)),
+                                List.of(path));
+                    }
+                }
+                case "json":
+                    try (InputStream s = Files.newInputStream(path)) {
+                        return new Loaded(OccupancyGridJson.read(s, path.toString(), in.limits()), List.of(path));
+                    }
+                default:
+                    throw new CliException(CliException.USAGE, path + ": unknown map format '." + ext
+                            + "'; expected .yaml, .npy, .csv or .json");
+            }
+        } catch (NoSuchFileException e) {
+            throw new CliException(CliException.FAILED, path + ": no such file");
+        } catch (IOException e) {
+            throw new CliException(CliException.FAILED, path + ": cannot read: " + e.getMessage(), e);
+        }
+    }
+
+    private static double requireResolution(MapInput in, Path path) {
+        if (in.resolution == null) {
+            throw new CliException(CliException.USAGE, path + ": --resolution is required to read ." + extension(path)
+                    + " maps (the format carries no frame)");
+        }
+        if (!(in.resolution > 0) || !Double.isFinite(in.resolution)) {
+            throw new CliException(CliException.USAGE, "--resolution: must be finite and > 0, got " + in.resolution);
+        }
+        return in.resolution;
+    }
+
+    /**
+     * Adds the files of a map output: {@code .yaml} (and its image), {@code .npy}, {@code .csv}, {@code .json} or a
+     * {@code .png} picture.
+     */
+    static void addGrid(AtomicOutputs outputs, Path out, OccupancyValues values, RosMap.Mode mode,
+            RosMap.ImageFormat format) {
+        String ext = extension(out);
+        switch (ext) {
+            case "yaml":
+            case "yml": {
+                String base = out.getFileName().toString().replaceFirst("\\.[^.]*$", "");
+                String imageName = base + (format == RosMap.ImageFormat.PNG ? ".png" : ".pgm");
+                Path image = out.resolveSibling(imageName);
+                GridGeometry g = values.geometry();
+                RosMap.Metadata meta = mode == RosMap.Mode.TRINARY ? RosMap.Metadata.savedTrinary(imageName, g)
+                        : new RosMap.Metadata(imageName, g.resolution(), g.origin(), false, 0.65, 0.25, mode);
+                outputs.add(image, o -> RosMap.writeImage(values, mode, format, o));
+                outputs.add(out, o -> {
+                    OutputStreamWriter w = new OutputStreamWriter(o, StandardCharsets.UTF_8);
+                    RosMap.writeMetadata(meta, w);
+                });
+                break;
+            }
+            case "npy":
+                outputs.add(out, o -> Npy.writeGrid(values.toGrid(), o));
+                break;
+            case "csv":
+                outputs.add(out, o -> SeedCsv.writeGrid(values.toGrid(), new OutputStreamWriter(o,
+                        StandardCharsets.US_ASCII)));
+                break;
+            case "json":
+                outputs.add(out, o -> OccupancyGridJson.write(values, o));
+                break;
+            case "png":
+                outputs.add(out, o -> GridPictures.writePng(GridPictures.occupancy(values.toGrid(),
+                        GridPictures.defaultPixelsPerCell(values.geometry())), o));
+                break;
+            default:
+                throw new CliException(CliException.USAGE, out + ": unknown output format '." + ext
+                        + "'; expected .yaml, .npy, .csv, .json or .png");
+        }
+    }
+
+    /** The files read from, normalised, to refuse writing over them. */
+    static List<Path> normalised(List<Path> files) {
+        List<Path> n = new ArrayList<>();
+        for (Path p : files) {
+            n.add(p.toAbsolutePath().normalize());
+        }
+        return n;
+    }
+}

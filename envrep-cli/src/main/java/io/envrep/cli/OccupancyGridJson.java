@@ -1,0 +1,196 @@
+package io.envrep.cli;
+
+import com.fasterxml.jackson.core.JsonEncoding;
+import com.fasterxml.jackson.core.JsonFactory;
+import com.fasterxml.jackson.core.JsonGenerator;
+import com.fasterxml.jackson.core.JsonParseException;
+import com.fasterxml.jackson.core.JsonParser;
+import com.fasterxml.jackson.core.JsonToken;
+import com.fasterxml.jackson.core.JsonLocation;
+import io.envrep.core.grid.GridGeometry;
+import io.envrep.core.grid.OccupancyValues;
+import io.envrep.core.grid.Pose2D;
+import io.envrep.core.io.MapFormatException;
+import io.envrep.core.io.ReadLimits;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.OutputStream;
+
+/**
+ * A {@code nav_msgs/OccupancyGrid} message as JSON, in rosbridge's shape: {@code header.frame_id},
+ * {@code info.{resolution, width, height, origin.position, origin.orientation}} and {@code data}, a flat list of
+ * int8 values (-1 unknown, 0..100), row 0 = the bottom row. The origin's yaw is the quaternion's rotation about z.
+ * Streamed with Jackson, so a large map costs no per-cell objects.
+ */
+final class OccupancyGridJson {
+
+    private static final JsonFactory FACTORY = new JsonFactory();
+
+    private OccupancyGridJson() {
+    }
+
+    static void write(OccupancyValues values, OutputStream out) throws IOException {
+        GridGeometry g = values.geometry();
+        try (JsonGenerator j = FACTORY.createGenerator(out, JsonEncoding.UTF8)) {
+            j.disable(JsonGenerator.Feature.AUTO_CLOSE_TARGET);
+            j.writeStartObject();
+            j.writeObjectFieldStart("header");
+            j.writeStringField("frame_id", "map");
+            j.writeEndObject();
+            j.writeObjectFieldStart("info");
+            j.writeNumberField("resolution", g.resolution());
+            j.writeNumberField("width", g.cols());
+            j.writeNumberField("height", g.rows());
+            j.writeObjectFieldStart("origin");
+            j.writeObjectFieldStart("position");
+            j.writeNumberField("x", g.origin().x());
+            j.writeNumberField("y", g.origin().y());
+            j.writeNumberField("z", 0.0);
+            j.writeEndObject();
+            j.writeObjectFieldStart("orientation");
+            j.writeNumberField("x", 0.0);
+            j.writeNumberField("y", 0.0);
+            j.writeNumberField("z", Math.sin(g.origin().yaw() / 2));
+            j.writeNumberField("w", Math.cos(g.origin().yaw() / 2));
+            j.writeEndObject();
+            j.writeEndObject();
+            j.writeEndObject();
+            j.writeArrayFieldStart("data");
+            for (byte v : values.valuesView()) {
+                j.writeNumber(v);
+            }
+            j.writeEndArray();
+            j.writeEndObject();
+        }
+    }
+
+    static OccupancyValues read(InputStream in, String source, ReadLimits limits) throws IOException {
+        double resolution = Double.NaN;
+        long width = -1;
+        long height = -1;
+        double[] position = {0, 0};
+        double[] quaternion = {0, 0, 0, 1};
+        byte[] data = null;
+        int count = 0;
+        try (JsonParser p = FACTORY.createParser(in)) {
+            expect(p, p.nextToken() == JsonToken.START_OBJECT, source, "a JSON object");
+            while (p.nextToken() == JsonToken.FIELD_NAME) {
+                String field = p.getCurrentName();
+                p.nextToken();
+                if ("info".equals(field)) {
+                    expect(p, p.currentToken() == JsonToken.START_OBJECT, source, "'info' to be an object");
+                    while (p.nextToken() == JsonToken.FIELD_NAME) {
+                        String key = p.getCurrentName();
+                        p.nextToken();
+                        switch (key) {
+                            case "resolution":
+                                resolution = number(p, source, "info.resolution");
+                                break;
+                            case "width":
+                                width = integer(p, source, "info.width");
+                                break;
+                            case "height":
+                                height = integer(p, source, "info.height");
+                                break;
+                            case "origin":
+                                readOrigin(p, source, position, quaternion);
+                                break;
+                            default:
+                                p.skipChildren();
+                        }
+                    }
+                } else if ("data".equals(field)) {
+                    expect(p, width >= 0 && height >= 0, source, "'info' with width and height before 'data'");
+                    limits.check(source + ": info", width, height);
+                    expect(p, p.currentToken() == JsonToken.START_ARRAY, source, "'data' to be a list of int8 values");
+                    data = new byte[(int) (width * height)];
+                    while (p.nextToken() != JsonToken.END_ARRAY) {
+                        long v = integer(p, source, "data[" + count + "]");
+                        if (v < -1 || v > 100) {
+                            throw error(p, source, "data[" + count + "] is " + v + "; expected -1 or 0..100");
+                        }
+                        if (count >= data.length) {
+                            throw error(p, source, "'data' has more than width x height = " + data.length + " values");
+                        }
+                        data[count++] = (byte) v;
+                    }
+                } else {
+                    p.skipChildren();
+                }
+            }
+        } catch (JsonParseException e) {
+            JsonLocation l = e.getLocation();
+            throw new MapFormatException(source + ": line " + l.getLineNr() + ", column " + l.getColumnNr()
+                    + ": malformed JSON: " + e.getOriginalMessage());
+        }
+        if (data == null) {
+            throw new MapFormatException(source + ": missing 'data'; expected a nav_msgs/OccupancyGrid message");
+        }
+        if (count != data.length) {
+            throw new MapFormatException(source + ": 'data' has " + count + " values; expected width x height = "
+                    + data.length);
+        }
+        if (!(resolution > 0) || !Double.isFinite(resolution)) {
+            throw new MapFormatException(source + ": info.resolution must be finite and > 0, got " + resolution);
+        }
+        double yaw = Math.atan2(2 * (quaternion[3] * quaternion[2] + quaternion[0] * quaternion[1]),
+                1 - 2 * (quaternion[1] * quaternion[1] + quaternion[2] * quaternion[2]));
+        GridGeometry g = new GridGeometry((int) height, (int) width, resolution, new Pose2D(position[0], position[1],
+                yaw));
+        return OccupancyValues.of(g, data);
+    }
+
+    private static void readOrigin(JsonParser p, String source, double[] position, double[] quaternion)
+            throws IOException {
+        expect(p, p.currentToken() == JsonToken.START_OBJECT, source, "'info.origin' to be an object");
+        while (p.nextToken() == JsonToken.FIELD_NAME) {
+            String part = p.getCurrentName();
+            p.nextToken();
+            if (!"position".equals(part) && !"orientation".equals(part)) {
+                p.skipChildren();
+                continue;
+            }
+            while (p.nextToken() == JsonToken.FIELD_NAME) {
+                String axis = p.getCurrentName();
+                p.nextToken();
+                double v = number(p, source, "info.origin." + part + "." + axis);
+                int i = "x".equals(axis) ? 0 : "y".equals(axis) ? 1 : "z".equals(axis) ? 2 : "w".equals(axis) ? 3 : -1;
+                if ("position".equals(part) && i >= 0 && i < 2) {
+                    position[i] = v;
+                } else if ("orientation".equals(part) && i >= 0) {
+                    quaternion[i] = v;
+                }
+            }
+        }
+    }
+
+    private static double number(JsonParser p, String source, String what) throws IOException {
+        if (!p.currentToken().isNumeric()) {
+            throw error(p, source, what + " must be a number, got " + p.getText());
+        }
+        double v = p.getDoubleValue();
+        if (!Double.isFinite(v)) {
+            throw error(p, source, what + " must be finite, got " + v);
+        }
+        return v;
+    }
+
+    private static long integer(JsonParser p, String source, String what) throws IOException {
+        if (p.currentToken() != JsonToken.VALUE_NUMBER_INT) {
+            throw error(p, source, what + " must be an integer, got " + p.getText());
+        }
+        return p.getLongValue();
+    }
+
+    private static void expect(JsonParser p, boolean ok, String source, String what) {
+        if (!ok) {
+            throw error(p, source, "expected " + what);
+        }
+    }
+
+    private static MapFormatException error(JsonParser p, String source, String message) {
+        JsonLocation l = p.currentLocation();
+        return new MapFormatException(source + ": line " + l.getLineNr() + ", column " + l.getColumnNr() + ": "
+                + message);
+    }
+}
