@@ -1,0 +1,200 @@
+package io.envrep.cli;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import io.envrep.core.costmap.CostGrid;
+import io.envrep.core.costmap.InflationLayer;
+import io.envrep.core.grid.OccupancyGrid;
+import io.envrep.core.grid.Pose2D;
+import io.envrep.core.inflation.DiscInflation;
+import io.envrep.core.io.Npy;
+import io.envrep.core.io.ReadLimits;
+import io.envrep.core.io.RosMap;
+import io.envrep.core.sdf.SignedDistanceField;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
+
+class MapCommandsTest {
+
+    private static final Path MAPS = Path.of("../testdata/maps");
+    private static final Path TEN = MAPS.resolve("ten_by_ten/TenByTen.yaml");
+
+    @TempDir
+    Path dir;
+
+    private static DemoCommandTest.Result run(String... args) {
+        return DemoCommandTest.run(args);
+    }
+
+    /** SOURCES.md counts, through the command line. */
+    @ParameterizedTest
+    @CsvSource({
+        "warehouse/warehouse.yaml, 1674, 1006, 0.03, -15.1, -25.0, 1422292, 30951, 230801",
+        "depot/depot.yaml, 307, 604, 0.05, 0.0, 0.0, 179481, 5947, 0",
+        "tb3_sandbox/tb3_sandbox.yaml, 384, 384, 0.05, -10.0, -10.0, 7903, 870, 138683",
+        "willow_full/willow-full-0.05.yaml, 945, 1165, 0.05, 0.0, 0.0, 549308, 13459, 538158",
+        "lse_arena/lse_arena.yaml, 60, 80, 0.05, 0.0, 0.0, 4455, 345, 0",
+        "ten_by_ten/TenByTen.yaml, 10, 10, 1.0, 0.0, 0.0, 78, 20, 2"})
+    void infoJson_realMaps_reportsTheRecordedCounts(String map, int rows, int cols, double res, double x, double y,
+            int free, int occupied, int unknown) throws IOException {
+        DemoCommandTest.Result r = run("info", MAPS.resolve(map).toString(), "--json");
+        assertEquals(0, r.code(), r.err());
+        JsonNode j = new ObjectMapper().readTree(r.out());
+        assertEquals(rows, j.get("rows").asInt());
+        assertEquals(cols, j.get("cols").asInt());
+        assertEquals(res, j.get("resolution").asDouble());
+        assertEquals(x, j.get("origin").get("x").asDouble());
+        assertEquals(y, j.get("origin").get("y").asDouble());
+        assertEquals(0.0, j.get("origin").get("yaw").asDouble());
+        assertEquals(free, j.get("free").asInt());
+        assertEquals(occupied, j.get("occupied").asInt());
+        assertEquals(unknown, j.get("unknown").asInt());
+    }
+
+    @Test
+    void convert_throughEveryFormat_keepsTheCells() throws IOException {
+        Path src = MAPS.resolve("tb3_sandbox/tb3_sandbox.yaml");
+        OccupancyGrid original = RosMap.read(src).grid();
+        String[] chain = {"a.npy", "b.json", "c.yaml", "d.csv", "e.yaml"};
+        Path previous = src;
+        for (String name : chain) {
+            Path next = dir.resolve(name);
+            DemoCommandTest.Result r = run("convert", previous.toString(), next.toString(), "--resolution", "0.05",
+                    "--origin", "-10,-10,0");
+            assertEquals(0, r.code(), previous + " -> " + next + ": " + r.err());
+            previous = next;
+        }
+        OccupancyGrid back = RosMap.read(dir.resolve("e.yaml")).grid();
+        assertEquals(original, back);
+        assertTrue(Files.exists(dir.resolve("c.pgm")));
+    }
+
+    @Test
+    void convert_jsonKeepsTheYaw() throws IOException {
+        Path csv = dir.resolve("m.csv");
+        Files.writeString(csv, "0,1\n0,0\n");
+        assertEquals(0, run("convert", csv.toString(), dir.resolve("m.json").toString(), "--resolution", "0.1",
+                "--origin", "2,3,1.0").code());
+        JsonNode j = new ObjectMapper().readTree(dir.resolve("m.json").toFile());
+        assertEquals(Math.sin(0.5), j.get("info").get("origin").get("orientation").get("z").asDouble(), 1e-15);
+        DemoCommandTest.Result info = run("info", dir.resolve("m.json").toString(), "--json");
+        assertEquals(1.0, new ObjectMapper().readTree(info.out()).get("origin").get("yaw").asDouble(), 1e-12);
+    }
+
+    @Test
+    void sdf_npy_isTheLibrarysFieldInMetres() throws IOException {
+        Path out = dir.resolve("sdf.npy");
+        DemoCommandTest.Result r = run("sdf", TEN.toString(), "--out", out.toString(), "--threads", "2");
+        assertEquals(0, r.code(), r.err());
+        Npy.Array a = Npy.read(Files.readAllBytes(out), "sdf.npy", ReadLimits.defaults());
+        assertArrayEquals(SignedDistanceField.compute(RosMap.read(TEN).grid()).toMetersArray(), a.doubles());
+        assertEquals(0, run("sdf", TEN.toString(), "--out", dir.resolve("b.csv").toString(), "--convention",
+                "boundary").code());
+        assertTrue(Files.readString(dir.resolve("b.csv")).contains("0.500000"));
+        assertEquals(0, run("sdf", TEN.toString(), "--out", dir.resolve("s.png").toString()).code());
+    }
+
+    @Test
+    void inflate_yaml_equalsTheLibrary() throws IOException {
+        Path out = dir.resolve("inflated.yaml");
+        DemoCommandTest.Result r = run("inflate", MAPS.resolve("depot/depot.yaml").toString(), "--radius", "0.3",
+                "--out", out.toString());
+        assertEquals(0, r.code(), r.err());
+        OccupancyGrid expected = DiscInflation.inflate(RosMap.read(MAPS.resolve("depot/depot.yaml")).grid(), 0.3);
+        assertEquals(expected, RosMap.read(out).grid());
+    }
+
+    /** nav2's T5 through the command line: TenByTen, inflation 1, inscribed 1. */
+    @Test
+    void costmap_tenByTen_isNav2sT5() throws IOException {
+        Path out = dir.resolve("costs.npy");
+        DemoCommandTest.Result r = run("costmap", TEN.toString(), "--inflation-radius", "1", "--cost-scaling", "1",
+                "--inscribed-radius", "1", "--out", out.toString(), "--json");
+        assertEquals(0, r.code(), r.err());
+        JsonNode j = new ObjectMapper().readTree(r.out());
+        assertEquals(20, j.get("lethal").asInt());
+        assertEquals(28, j.get("inscribed").asInt());
+        Npy.Array a = Npy.read(Files.readAllBytes(out), "costs.npy", ReadLimits.defaults());
+        CostGrid expected = InflationLayer.inflate(CostGrid.fromOccupancy(RosMap.read(TEN).grid(), false),
+                new InflationLayer.Options(1, 1, 1, false, false));
+        assertArrayEquals(expected.costsView(), a.bytes());
+        assertEquals(0, run("costmap", TEN.toString(), "--inflation-radius", "0.55", "--cost-scaling", "10",
+                "--robot-radius", "0.22", "--out", dir.resolve("c.png").toString()).code());
+        assertEquals(0, run("costmap", TEN.toString(), "--inflation-radius", "3", "--cost-scaling", "1",
+                "--footprint", "1,1;-1,1;-1,-1;1,-1", "--out", dir.resolve("c.yaml").toString()).code());
+        assertEquals(OccupancyGrid.class, RosMap.read(dir.resolve("c.yaml")).grid().getClass());
+    }
+
+    @ParameterizedTest
+    @CsvSource(delimiter = '|', value = {
+        "info|missing.yaml|1|missing.yaml: no such file",
+        "info|BAD_PGM|3|bad.pgm: truncated raster",
+        "info|BAD_YAML|3|missing key 'resolution'",
+        "info|NPY|2|--resolution is required to read .npy maps",
+        "info|BAD_JSON|3|malformed JSON",
+        "sdf|TEN|2|a signed distance field is written as .npy, .csv or .png, not .yaml",
+        "inflate|TEN|2|--radius: must be a finite number of metres >= 0, got -1.0",
+        "costmap|TEN|2|inflation radius must be >= the inscribed radius 2.0 m, got 1.0 m",
+        "convert|TEN|2|refusing to write over an input file"})
+    void badInput_exitsWithOneLine_andWritesNothing(String command, String input, int code, String message)
+            throws IOException {
+        Files.writeString(dir.resolve("bad.pgm"), "P5 4 4 255\n");
+        Files.writeString(dir.resolve("bad.yaml"), "image: bad.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 0\n"
+                + "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+        Files.writeString(dir.resolve("noresolution.yaml"), "image: bad.pgm\norigin: [0, 0, 0]\nnegate: 0\n"
+                + "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+        Files.write(dir.resolve("m.npy"), new byte[] {1});
+        Files.writeString(dir.resolve("bad.json"), "{\"info\": {\"width\": 2,, }");
+        Files.copy(MAPS.resolve("ten_by_ten/TenByTen.pgm"), dir.resolve("TenByTen.pgm"));
+        Files.copy(TEN, dir.resolve("TenByTen.yaml"));
+        String in = switch (input) {
+            case "BAD_PGM" -> dir.resolve("bad.yaml").toString();
+            case "BAD_YAML" -> dir.resolve("noresolution.yaml").toString();
+            case "NPY" -> dir.resolve("m.npy").toString();
+            case "BAD_JSON" -> dir.resolve("bad.json").toString();
+            case "TEN" -> dir.resolve("TenByTen.yaml").toString();
+            default -> dir.resolve(input).toString();
+        };
+        Path out = dir.resolve("out");
+        List<String> args = switch (command) {
+            case "sdf" -> List.of("sdf", in, "--out", out + ".yaml");
+            case "inflate" -> List.of("inflate", in, "--radius", "-1", "--out", out + ".npy");
+            case "costmap" -> List.of("costmap", in, "--inflation-radius", "1", "--cost-scaling", "1",
+                    "--inscribed-radius", "2", "--out", out + ".npy");
+            case "convert" -> List.of("convert", in, dir.resolve("TenByTen.pgm").toString().replace(".pgm", ".yaml"));
+            default -> List.of(command, in);
+        };
+        long before = Files.list(dir).count();
+        DemoCommandTest.Result r = run(args.toArray(new String[0]));
+        assertEquals(code, r.code(), r.err());
+        assertEquals(1, r.err().lines().count(), r.err());
+        assertTrue(r.err().startsWith("envrep: ") && r.err().contains(message), r.err());
+        try (Stream<Path> files = Files.list(dir)) {
+            assertEquals(before, files.count(), "nothing written");
+        }
+        assertFalse(Files.exists(Path.of(out + ".npy")));
+    }
+
+    @Test
+    void csvInput_withoutResolution_isUsageError() throws IOException {
+        Path csv = dir.resolve("m.csv");
+        Files.writeString(csv, "0,1\n");
+        DemoCommandTest.Result r = run("info", csv.toString());
+        assertEquals(2, r.code());
+        assertTrue(r.err().contains("--resolution is required"), r.err());
+        assertEquals(0, run("info", csv.toString(), "--resolution", "0.05", "--origin", "1,2,0").code());
+        assertEquals(Pose2D.ORIGIN, Pose2D.ORIGIN);
+    }
+}
