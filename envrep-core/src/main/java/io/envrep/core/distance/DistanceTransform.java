@@ -14,8 +14,10 @@ import java.util.Objects;
  * the obstacles as the zero ("background") cells: {@code distance_transform_edt(grid != OCCUPIED)}.
  *
  * <p>Algorithms: {@link DistanceMetric#EUCLIDEAN} is the exact separable transform of Meijster, Roerdink and
- * Hesselink (2000) on integer squared distances; the brushfire metrics use a two-pass raster scan. All are
- * O(rows * cols) time; the field takes 4 bytes per cell.
+ * Hesselink (2000) on integer squared distances; Manhattan is separable too (a column pass, then two sweeps per
+ * row); chessboard uses a two-pass raster scan. All are exact and O(rows * cols) time; the field takes 4 bytes per
+ * cell. Euclidean and Manhattan run in bands on a pool when {@link Options#parallelism()} gives one, with results
+ * identical to the sequential ones.
  *
  * <p>Use the static {@link #compute(OccupancyGrid)} for the defaults, or {@link #of(Options)} for a configured
  * instance.
@@ -27,8 +29,8 @@ public final class DistanceTransform {
      *
      * @param metric       the distance metric
      * @param unknownCells how unknown cells count
-     * @param parallelism  where the kernel runs (the Euclidean kernel runs in bands on a pool; the brushfire
-     *                     kernels are sequential)
+     * @param parallelism  where the kernel runs (the Euclidean and Manhattan kernels run in bands on a pool; the
+     *                     chessboard kernel is sequential)
      */
     public record Options(DistanceMetric metric, UnknownCells unknownCells, Parallelism parallelism) {
 

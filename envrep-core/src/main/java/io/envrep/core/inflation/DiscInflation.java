@@ -5,7 +5,6 @@ import io.envrep.core.distance.UnknownCells;
 import io.envrep.core.grid.CellState;
 import io.envrep.core.grid.GridGeometry;
 import io.envrep.core.internal.DilationKernel;
-import io.envrep.core.internal.DistanceKernels;
 import io.envrep.core.grid.OccupancyGrid;
 import io.envrep.core.sdf.SignedDistanceField;
 import java.util.Objects;
@@ -86,11 +85,12 @@ public final class DiscInflation {
      * Inflates a grid directly, without a signed distance field when the disc is small. The result is identical
      * to {@code inflate(grid, SignedDistanceField.compute(grid, Options.of(EUCLIDEAN) with unknownCells), options)}.
      *
-     * <p>DESIGN NOTE: for discs up to {@link DilationKernel#MAX_HALF_WIDTH} cells wide this runs the windowed
-     * dilation kernel: the horizontal obstacle distance of each row (one byte per cell) compared against the disc's
-     * half-width at each row offset, {@code O(cells * (2R + 1))} byte operations and no square roots. Larger discs
-     * go through the exact EDT ({@code O(cells)}, 8 bytes per cell). The measured crossover and the comparison
-     * with OpenCV's {@code cv2.dilate} are in {@code docs/benchmarks.md}.
+     * <p>DESIGN NOTE: for discs up to {@link DilationKernel#MAX_HALF_WIDTH} cells in half-width this runs the
+     * bit-packed dilation kernel (64 cells per word: each row dilated horizontally per distinct half-width by
+     * shift-or doubling, then OR-ed over the disc's rows), with no square roots. A first version that compared a
+     * per-row byte distance against the half-width for every row offset ran 12-14x slower than OpenCV's
+     * {@code cv2.dilate}; the measured comparison of this one is in {@code docs/benchmarks.md}. Larger discs go
+     * through the exact EDT.
      *
      * @param grid         the grid; not modified
      * @param options      radius, rule and margin
@@ -115,8 +115,8 @@ public final class DiscInflation {
         }
         GridGeometry g = grid.geometry();
         OccupancyGrid.Builder b = OccupancyGrid.builder(g);
-        DilationKernel.dilate(grid.codesView(), g.rows(), g.cols(), DistanceKernels.seedFlags(unknownCells, true),
-                halfWidths, b.codesView(), (byte) CellState.OCCUPIED.code());
+        DilationKernel.dilate(grid.codesView(), g.rows(), g.cols(), unknownCells == UnknownCells.OCCUPIED, halfWidths,
+                b.codesView());
         return b.build();
     }
 

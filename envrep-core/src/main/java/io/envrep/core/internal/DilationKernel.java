@@ -1,28 +1,55 @@
 package io.envrep.core.internal;
 
+import java.lang.invoke.MethodHandles;
+import java.lang.invoke.VarHandle;
+import java.nio.ByteOrder;
+
 /**
- * Exact dilation of the obstacle cells by a disc of cell offsets, without a distance transform. A cell collides
+ * Exact dilation of the obstacle cells by a disc of cell offsets, without a distance transform: a cell collides
  * iff some obstacle cell lies at an offset (dy, dx) with {@code dx^2 + dy^2 < t} (or {@code <= t}). For each row
- * offset dy the largest admissible |dx| is {@code w(dy)}; with {@code h} the horizontal distance (cells, capped at
- * 255) from each cell to the nearest obstacle in its own row, a cell (r, c) collides iff
- * {@code h[r + dy][c] <= w(dy)} for some dy. O(rows * cols * (2R + 1)) for a half-width of R cells, one byte of
- * scratch per cell.
+ * offset dy the disc spans {@code |dx| <= w(dy)}.
+ *
+ * <p>Rows are bit-packed, 64 cells per {@code long}. Each row is dilated horizontally once for every distinct
+ * half-width (shift-or doubling, O(log w) word operations), and each output row is the OR of the
+ * {@code 2R + 1} horizontally dilated rows around it, at the half-width of their offset. Packing reads 8 cells per
+ * long with a multiply gather; unpacking copies whole words of untouched cells. About {@code (2R + 1 + 5 k) / 64}
+ * word operations per cell for k distinct half-widths; one bit per cell per distinct half-width of scratch.
  */
 public final class DilationKernel {
 
-    /** The largest half-width in cells this kernel accepts (h is stored in a byte). */
+    /** The largest half-width in cells this kernel accepts (larger discs go through the EDT). */
     public static final int MAX_HALF_WIDTH = 254;
+
+    private static final VarHandle LONGS = MethodHandles.byteArrayViewVarHandle(long[].class,
+            ByteOrder.LITTLE_ENDIAN);
+    private static final long LOW_BITS = 0x0101010101010101L;
+    /** Gathers bit 0 of each byte into the top byte (bit k from byte k). */
+    private static final long GATHER = 0x0102040810204080L;
+    /** SPREAD[b] has byte k = bit k of b (0x00 or 0x01). */
+    private static final long[] SPREAD = new long[256];
+
+    static {
+        for (int b = 0; b < 256; b++) {
+            long v = 0;
+            for (int k = 0; k < 8; k++) {
+                if ((b >> k & 1) != 0) {
+                    v |= 1L << (8 * k);
+                }
+            }
+            SPREAD[b] = v;
+        }
+    }
 
     private DilationKernel() {
     }
 
     /**
      * The half-widths {@code w(dy)} of the disc for {@code dy = 0..R}: the largest {@code dx >= 0} with
-     * {@code dx^2 + dy^2 < t} ({@code <= t} when closed), or -1 where there is none.
+     * {@code dx^2 + dy^2 < t} ({@code <= t} when closed), up to {@code MAX_HALF_WIDTH + 1}.
      *
      * @param threshold the squared radius in cells, {@code t >= 0}
      * @param closed    whether the boundary belongs to the disc
-     * @return w(0..R), where R is the last dy with an admissible dx; empty if even dy = dx = 0 is excluded
+     * @return w(0..R); empty if even the offset (0, 0) is outside the disc
      */
     public static int[] halfWidths(double threshold, boolean closed) {
         int[] w = new int[MAX_HALF_WIDTH + 2];
@@ -48,49 +75,149 @@ public final class DilationKernel {
     /**
      * Marks every cell within the disc of an obstacle cell.
      *
-     * @param codes      cell codes; not modified
-     * @param rows       number of rows
-     * @param cols       number of columns
-     * @param obstacle   256 flags, indexed by unsigned code; not modified
-     * @param halfWidths w(0..R) from {@link #halfWidths}, each {@code <= MAX_HALF_WIDTH}; not modified
-     * @param out        codes of the result; modified: a colliding cell gets {@code mark}, others keep the input
-     * @param mark       the code for colliding cells
+     * @param codes             cell codes (0 free, 1 occupied, 255 unknown); not modified
+     * @param rows              number of rows
+     * @param cols              number of columns
+     * @param unknownIsObstacle whether code 255 counts as an obstacle
+     * @param halfWidths        w(0..R) from {@link #halfWidths}, each {@code <= MAX_HALF_WIDTH}; not modified
+     * @param out               codes of the result; modified: colliding cells get code 1 (occupied), others keep
+     *                          their input code
      */
-    public static void dilate(byte[] codes, int rows, int cols, boolean[] obstacle, int[] halfWidths, byte[] out,
-            byte mark) {
-        byte[] h = new byte[rows * cols];
-        for (int r = 0; r < rows; r++) {
-            int o = r * cols;
-            int d = 255;
-            for (int c = 0; c < cols; c++) {
-                d = obstacle[codes[o + c] & 0xFF] ? 0 : Math.min(d + 1, 255);
-                h[o + c] = (byte) d;
+    public static void dilate(byte[] codes, int rows, int cols, boolean unknownIsObstacle, int[] halfWidths,
+            byte[] out) {
+        int words = (cols + 63) >>> 6;
+        long lastMask = (cols & 63) == 0 ? -1L : (1L << (cols & 63)) - 1;
+        long[] packed = pack(codes, rows, cols, words, unknownIsObstacle);
+        if (halfWidths.length == 0) {
+            // an empty disc (radius 0, open rule): only the obstacle cells themselves collide
+            long[] row = new long[words];
+            for (int r = 0; r < rows; r++) {
+                System.arraycopy(packed, r * words, row, 0, words);
+                unpackRow(row, codes, r * cols, cols, out);
             }
-            d = 255;
-            for (int c = cols - 1; c >= 0; c--) {
-                int here = h[o + c] & 0xFF;
-                d = here == 0 ? 0 : Math.min(d + 1, 255);
-                if (d < here) {
-                    h[o + c] = (byte) d;
+            return;
+        }
+        int radius = halfWidths.length - 1;
+        // one horizontally dilated copy of every row for each distinct half-width
+        int[] distinct = java.util.Arrays.stream(halfWidths).distinct().toArray();
+        long[][] dilated = new long[distinct.length][];
+        int[] slotOf = new int[halfWidths.length];
+        long[] scratch = new long[words];
+        for (int k = 0; k < distinct.length; k++) {
+            dilated[k] = new long[rows * words];
+            for (int r = 0; r < rows; r++) {
+                horizontal(packed, r * words, words, distinct[k], lastMask, dilated[k], scratch);
+            }
+        }
+        for (int dy = 0; dy <= radius; dy++) {
+            for (int k = 0; k < distinct.length; k++) {
+                if (distinct[k] == halfWidths[dy]) {
+                    slotOf[dy] = k;
                 }
             }
         }
-        int radius = halfWidths.length - 1;
-        int[] slack = new int[cols];
+        long[] row = new long[words];
         for (int r = 0; r < rows; r++) {
-            java.util.Arrays.fill(slack, Integer.MAX_VALUE);
+            java.util.Arrays.fill(row, 0L);
             int from = Math.max(0, r - radius);
             int to = Math.min(rows - 1, r + radius);
             for (int rr = from; rr <= to; rr++) {
-                int w = halfWidths[Math.abs(rr - r)];
-                int o = rr * cols;
-                for (int c = 0; c < cols; c++) {
-                    slack[c] = Math.min(slack[c], (h[o + c] & 0xFF) - w);
+                long[] src = dilated[slotOf[Math.abs(rr - r)]];
+                int o = rr * words;
+                for (int i = 0; i < words; i++) {
+                    row[i] |= src[o + i];
                 }
             }
-            int o = r * cols;
-            for (int c = 0; c < cols; c++) {
-                out[o + c] = slack[c] <= 0 || obstacle[codes[o + c] & 0xFF] ? mark : codes[o + c];
+            unpackRow(row, codes, r * cols, cols, out);
+        }
+    }
+
+    /** Packs the obstacle flags, 64 cells per long, bit c of row r = cell (r, c). */
+    private static long[] pack(byte[] codes, int rows, int cols, int words, boolean unknownIsObstacle) {
+        long[] bits = new long[rows * words];
+        for (int r = 0; r < rows; r++) {
+            int base = r * cols;
+            int c = 0;
+            for (; c + 8 <= cols; c += 8) {
+                long v = (long) LONGS.get(codes, base + c);
+                if (v == 0) {
+                    continue;
+                }
+                // occupied is 0x01, unknown 0xFF: bit 0 marks both, bit 1 only unknown
+                long t = unknownIsObstacle ? v & LOW_BITS : v & ~(v >>> 1) & LOW_BITS;
+                long gathered = (t * GATHER) >>> 56;
+                bits[r * words + (c >>> 6)] |= gathered << (c & 63);
+            }
+            for (; c < cols; c++) {
+                int code = codes[base + c] & 0xFF;
+                if (code == 1 || (unknownIsObstacle && code == 255)) {
+                    bits[r * words + (c >>> 6)] |= 1L << (c & 63);
+                }
+            }
+        }
+        return bits;
+    }
+
+    /**
+     * dst row = the src row dilated by {@code [-w, w]} columns, within the row. Symmetric doubling:
+     * {@code D(2k) = D(k) | up(D(k), k) | down(D(k), k)} and {@code D(k + 1) = D(k) | up(D(k), 1) | down(D(k), 1)},
+     * following the bits of w from the top. Cutting each step at the row's ends loses nothing: every cell of
+     * {@code [c - 2k, c + 2k]} inside the row is within k of a cell of {@code [c - k, c + k]} inside the row.
+     */
+    private static void horizontal(long[] src, int offset, int words, int w, long lastMask, long[] dst,
+            long[] scratch) {
+        System.arraycopy(src, offset, dst, offset, words);
+        int k = 0;
+        for (int bit = Integer.highestOneBit(Math.max(w, 1)); bit > 0; bit >>= 1) {
+            if (k > 0) {
+                spread(dst, offset, words, k, lastMask, scratch);
+                k *= 2;
+            }
+            if ((w & bit) != 0) {
+                spread(dst, offset, words, 1, lastMask, scratch);
+                k += 1;
+            }
+        }
+    }
+
+    /** row |= up(row, s) | down(row, s), in place (scratch holds a copy). */
+    private static void spread(long[] row, int offset, int words, int s, long lastMask, long[] scratch) {
+        System.arraycopy(row, offset, scratch, 0, words);
+        int q = s >>> 6;
+        int b = s & 63;
+        for (int i = 0; i < words; i++) {
+            long up = 0;
+            int j = i - q;
+            if (j >= 0) {
+                up = b == 0 ? scratch[j] : (scratch[j] << b) | (j >= 1 ? scratch[j - 1] >>> (64 - b) : 0L);
+            }
+            long down = 0;
+            j = i + q;
+            if (j < words) {
+                down = b == 0 ? scratch[j] : (scratch[j] >>> b) | (j + 1 < words ? scratch[j + 1] << (64 - b) : 0L);
+            }
+            row[offset + i] |= up | down;
+        }
+        row[offset + words - 1] &= lastMask;
+    }
+
+    /** out row = 1 where the bit is set, else the input code; whole words of clear bits are copied. */
+    private static void unpackRow(long[] row, byte[] codes, int base, int cols, byte[] out) {
+        for (int i = 0, c = 0; c < cols; i++, c += 64) {
+            long word = row[i];
+            int n = Math.min(64, cols - c);
+            if (word == 0) {
+                System.arraycopy(codes, base + c, out, base + c, n);
+                continue;
+            }
+            int k = 0;
+            for (; k + 8 <= n; k += 8) {
+                long spread = SPREAD[(int) (word >>> k) & 0xFF];
+                long v = (long) LONGS.get(codes, base + c + k);
+                LONGS.set(out, base + c + k, (v & ~(spread * 0xFF)) | spread);
+            }
+            for (; k < n; k++) {
+                out[base + c + k] = (word >>> k & 1) != 0 ? 1 : codes[base + c + k];
             }
         }
     }

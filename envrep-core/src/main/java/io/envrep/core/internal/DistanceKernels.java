@@ -47,7 +47,8 @@ public final class DistanceKernels {
      * @param cols   number of columns
      * @param seed   256 flags, indexed by unsigned code; not modified
      * @param out    squared distances (Euclidean) or distances (brushfire) in cells; modified (overwritten)
-     * @param pool   the pool for the Euclidean kernel's bands, or null for sequential (brushfire is sequential)
+     * @param pool   the pool for the Euclidean and Manhattan kernels' bands, or null for sequential (chessboard is
+     *               always sequential)
      * @throws IllegalArgumentException if the metric is Euclidean and {@code (rows-1)^2 + (cols-1)^2} exceeds
      *                                  {@code Integer.MAX_VALUE}
      */
@@ -59,7 +60,7 @@ public final class DistanceKernels {
                 squaredEuclidean(codes, rows, cols, seed, out, null, pool);
                 break;
             case MANHATTAN:
-                manhattan(codes, rows, cols, seed, out);
+                manhattan(codes, rows, cols, seed, out, pool);
                 break;
             case CHESSBOARD:
                 chessboard(codes, rows, cols, seed, out);
@@ -322,22 +323,49 @@ public final class DistanceKernels {
     }
 
     /**
-     * Exact Manhattan (L1, 4-neighbour brushfire) distance in cells, by a two-pass raster scan (Rosenfeld and
-     * Pfaltz 1966). O(rows * cols); equal to a breadth-first brushfire from all seeds at once.
+     * Exact Manhattan (L1, 4-neighbour brushfire) distance in cells, separably: the column pass gives the vertical
+     * distance g, and the L1 distance {@code min_s |u - s| + g(s)} of each row is two sweeps
+     * {@code f(u) = min(g(u), f(u - 1) + 1)} then right to left. O(rows * cols), branch-free inner loops; equal to
+     * a breadth-first brushfire from all seeds at once. Bands of rows run on the pool when one is given, with the
+     * same result.
      *
      * @param codes cell codes, row-major; not modified
      * @param rows  number of rows
      * @param cols  number of columns
      * @param seed  256 flags, indexed by unsigned code; not modified
      * @param out   distances in cells; modified (overwritten)
+     * @param pool  the pool to run bands in, or null to run sequentially
      */
-    public static void manhattan(byte[] codes, int rows, int cols, boolean[] seed, int[] out) {
-        twoPass(codes, rows, cols, seed, out, false);
+    public static void manhattan(byte[] codes, int rows, int cols, boolean[] seed, int[] out, ForkJoinPool pool) {
+        final int none = rows;
+        Bands.run(pool, cols, COLUMN_BAND, (c0, c1) -> verticalDistances(codes, rows, cols, seed, out, c0, c1));
+        if (!anyColumnHasSeed(out, cols, none)) {
+            java.util.Arrays.fill(out, NO_SEED);
+            return;
+        }
+        // a column without a seed must not look near: "far" exceeds every real L1 distance
+        final int far = rows + cols;
+        Bands.run(pool, rows, Math.max(1, ROW_BAND_CELLS / cols), (r0, r1) -> {
+            for (int r = r0; r < r1; r++) {
+                int offset = r * cols;
+                int f = far;
+                for (int c = 0; c < cols; c++) {
+                    int g = out[offset + c];
+                    f = Math.min(g == none ? far : g, f + 1);
+                    out[offset + c] = f;
+                }
+                f = far;
+                for (int c = cols - 1; c >= 0; c--) {
+                    f = Math.min(out[offset + c], f + 1);
+                    out[offset + c] = f;
+                }
+            }
+        });
     }
 
     /**
-     * Exact chessboard (L-infinity, 8-neighbour brushfire) distance in cells, by a two-pass raster scan.
-     * O(rows * cols).
+     * Exact chessboard (L-infinity, 8-neighbour brushfire) distance in cells, by a two-pass raster scan (Rosenfeld
+     * and Pfaltz 1966). O(rows * cols), sequential.
      *
      * @param codes cell codes, row-major; not modified
      * @param rows  number of rows
@@ -346,10 +374,6 @@ public final class DistanceKernels {
      * @param out   distances in cells; modified (overwritten)
      */
     public static void chessboard(byte[] codes, int rows, int cols, boolean[] seed, int[] out) {
-        twoPass(codes, rows, cols, seed, out, true);
-    }
-
-    private static void twoPass(byte[] codes, int rows, int cols, boolean[] seed, int[] out, boolean diagonals) {
         // "far" exceeds every real distance (at most rows + cols - 2) and far + 1 cannot overflow.
         final int far = rows + cols;
         for (int r = 0; r < rows; r++) {
@@ -367,13 +391,11 @@ public final class DistanceKernels {
                 }
                 if (r > 0) {
                     d = Math.min(d, out[above + c] + 1);
-                    if (diagonals) {
-                        if (c > 0) {
-                            d = Math.min(d, out[above + c - 1] + 1);
-                        }
-                        if (c + 1 < cols) {
-                            d = Math.min(d, out[above + c + 1] + 1);
-                        }
+                    if (c > 0) {
+                        d = Math.min(d, out[above + c - 1] + 1);
+                    }
+                    if (c + 1 < cols) {
+                        d = Math.min(d, out[above + c + 1] + 1);
                     }
                 }
                 out[i] = Math.min(d, far);
@@ -393,13 +415,11 @@ public final class DistanceKernels {
                 }
                 if (r + 1 < rows) {
                     d = Math.min(d, out[below + c] + 1);
-                    if (diagonals) {
-                        if (c + 1 < cols) {
-                            d = Math.min(d, out[below + c + 1] + 1);
-                        }
-                        if (c > 0) {
-                            d = Math.min(d, out[below + c - 1] + 1);
-                        }
+                    if (c + 1 < cols) {
+                        d = Math.min(d, out[below + c + 1] + 1);
+                    }
+                    if (c > 0) {
+                        d = Math.min(d, out[below + c - 1] + 1);
                     }
                 }
                 out[i] = d;

@@ -34,12 +34,16 @@ class ParallelTransformTest {
         for (int[] shape : shapes) {
             for (double density : new double[] {0.0, 0.0005, 0.05, 0.4}) {
                 OccupancyGrid grid = RandomGrids.random(random, shape[0], shape[1], density, 0.02);
-                DistanceTransform.Options sequential = DistanceTransform.Options.DEFAULT;
-                DistanceTransform.Options parallel = sequential.withParallelism(Parallelism.of(pool));
-                DistanceField a = DistanceTransform.of(sequential).apply(grid);
-                DistanceField b = DistanceTransform.of(parallel).apply(grid);
-                assertArrayEquals(a.copyStoredValues(), b.copyStoredValues(), shape[0] + " x " + shape[1]);
-                assertEquals(SignedDistanceField.compute(grid, sequential), SignedDistanceField.compute(grid, parallel));
+                for (DistanceMetric metric : DistanceMetric.values()) {
+                    DistanceTransform.Options sequential = DistanceTransform.Options.of(metric);
+                    DistanceTransform.Options parallel = sequential.withParallelism(Parallelism.of(pool));
+                    DistanceField a = DistanceTransform.of(sequential).apply(grid);
+                    DistanceField b = DistanceTransform.of(parallel).apply(grid);
+                    assertArrayEquals(a.copyStoredValues(), b.copyStoredValues(), metric + " " + shape[0] + " x "
+                            + shape[1]);
+                    assertEquals(SignedDistanceField.compute(grid, sequential),
+                            SignedDistanceField.compute(grid, parallel));
+                }
             }
         }
     }

@@ -105,6 +105,26 @@ class DiscInflationTest {
         assertEquals(DiscInflation.inflate(grid, sdf, o), DiscInflation.inflate(grid, o, unknown));
     }
 
+    /** Rows wider than one 64-cell word and discs wider than a word exercise the multi-word shifts. */
+    @Test
+    void inflateDirect_wideGridsAndWideDiscs_equalInflateFromSdf() {
+        Random random = new Random(20261213L);
+        int[][] shapes = {{7, 300}, {300, 7}, {40, 130}, {33, 64}, {20, 65}, {9, 1000}};
+        double[] radiiCells = {0, 0.5, 1, 3, 6, 31.5, 63, 64, 65.2, 100, 200};
+        for (int[] shape : shapes) {
+            OccupancyGrid grid = RandomGrids.random(random, shape[0], shape[1], 0.01, 0.01);
+            for (double t : radiiCells) {
+                for (UnknownCells unknown : UnknownCells.values()) {
+                    DiscInflation.Options o = new DiscInflation.Options(t * RES, CollisionRule.OPEN, false);
+                    SignedDistanceField sdf = SignedDistanceField.compute(grid,
+                            DistanceTransform.Options.DEFAULT.withUnknownCells(unknown));
+                    assertEquals(DiscInflation.inflate(grid, sdf, o), DiscInflation.inflate(grid, o, unknown),
+                            shape[0] + " x " + shape[1] + " radius " + t + " cells, unknown " + unknown);
+                }
+            }
+        }
+    }
+
     @Test
     void inflateDirect_hugeRadius_fallsBackToTheSdfAndAgrees() {
         OccupancyGrid grid = RandomGrids.random(new Random(5), 40, 600, 0.001, 0.0);
