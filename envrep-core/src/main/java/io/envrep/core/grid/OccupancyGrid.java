@@ -53,6 +53,17 @@ public final class OccupancyGrid {
     }
 
     private static void requireValidCodes(byte[] codes) {
+        // DESIGN NOTE: a branch-free OR over the array first (the JIT vectorises it); the per-cell search for the
+        // offending index runs only when that finds a bad code.
+        // Valid signed codes are -1, 0, 1, i.e. x = code + 1 in {0, 1, 2}: no bit above bit 1, and not both low bits.
+        int bad = 0;
+        for (byte b : codes) {
+            int x = b + 1;
+            bad |= (x & ~3) | (x & (x >> 1) & 1);
+        }
+        if (bad == 0) {
+            return;
+        }
         for (int i = 0; i < codes.length; i++) {
             int c = codes[i] & 0xFF;
             if (c != 0 && c != 1 && c != 255) {

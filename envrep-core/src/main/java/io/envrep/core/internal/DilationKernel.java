@@ -98,23 +98,30 @@ public final class DilationKernel {
             return;
         }
         int radius = halfWidths.length - 1;
-        // one horizontally dilated copy of every row for each distinct half-width
-        int[] distinct = java.util.Arrays.stream(halfWidths).distinct().toArray();
+        // one horizontally dilated copy of every row for each distinct half-width, smallest first: the next one
+        // grows from the previous by unit spreads when that is cheaper than doubling from the row again
+        int[] distinct = java.util.Arrays.stream(halfWidths).distinct().sorted().toArray();
         long[][] dilated = new long[distinct.length][];
         int[] slotOf = new int[halfWidths.length];
         long[] scratch = new long[words];
         for (int k = 0; k < distinct.length; k++) {
             dilated[k] = new long[rows * words];
+            int grow = k == 0 ? Integer.MAX_VALUE : distinct[k] - distinct[k - 1];
+            boolean incremental = grow <= 2 * (32 - Integer.numberOfLeadingZeros(Math.max(distinct[k], 1)));
             for (int r = 0; r < rows; r++) {
-                horizontal(packed, r * words, words, distinct[k], lastMask, dilated[k], scratch);
+                int o = r * words;
+                if (incremental) {
+                    System.arraycopy(dilated[k - 1], o, dilated[k], o, words);
+                    for (int step = 0; step < grow; step++) {
+                        spread(dilated[k], o, words, 1, lastMask, scratch);
+                    }
+                } else {
+                    horizontal(packed, o, words, distinct[k], lastMask, dilated[k], scratch);
+                }
             }
         }
         for (int dy = 0; dy <= radius; dy++) {
-            for (int k = 0; k < distinct.length; k++) {
-                if (distinct[k] == halfWidths[dy]) {
-                    slotOf[dy] = k;
-                }
-            }
+            slotOf[dy] = java.util.Arrays.binarySearch(distinct, halfWidths[dy]);
         }
         long[] row = new long[words];
         for (int r = 0; r < rows; r++) {

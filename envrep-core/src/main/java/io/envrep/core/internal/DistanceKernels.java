@@ -183,8 +183,12 @@ public final class DistanceKernels {
      */
     private static void verticalDistances(byte[] codes, int rows, int cols, boolean[] seed, int[] out, int c0,
             int c1) {
-        // g never exceeds rows ("none"), so g + 1 cannot overflow.
-        final int none = rows;
+        verticalDistances(codes, rows, cols, seed, out, c0, c1, rows);
+    }
+
+    /** As above with "no seed in this column" written as {@code none} ({@code >= rows}, far below overflow). */
+    private static void verticalDistances(byte[] codes, int rows, int cols, boolean[] seed, int[] out, int c0,
+            int c1, int none) {
         for (int c = c0; c < c1; c++) {
             out[c] = seed[codes[c] & 0xFF] ? 0 : none;
         }
@@ -337,21 +341,19 @@ public final class DistanceKernels {
      * @param pool  the pool to run bands in, or null to run sequentially
      */
     public static void manhattan(byte[] codes, int rows, int cols, boolean[] seed, int[] out, ForkJoinPool pool) {
-        final int none = rows;
-        Bands.run(pool, cols, COLUMN_BAND, (c0, c1) -> verticalDistances(codes, rows, cols, seed, out, c0, c1));
-        if (!anyColumnHasSeed(out, cols, none)) {
+        // a column without a seed must not look near: "far" exceeds every real L1 distance
+        final int far = rows + cols;
+        Bands.run(pool, cols, COLUMN_BAND, (c0, c1) -> verticalDistances(codes, rows, cols, seed, out, c0, c1, far));
+        if (!anyColumnHasSeed(out, cols, far)) {
             java.util.Arrays.fill(out, NO_SEED);
             return;
         }
-        // a column without a seed must not look near: "far" exceeds every real L1 distance
-        final int far = rows + cols;
         Bands.run(pool, rows, Math.max(1, ROW_BAND_CELLS / cols), (r0, r1) -> {
             for (int r = r0; r < r1; r++) {
                 int offset = r * cols;
                 int f = far;
                 for (int c = 0; c < cols; c++) {
-                    int g = out[offset + c];
-                    f = Math.min(g == none ? far : g, f + 1);
+                    f = Math.min(out[offset + c], f + 1);
                     out[offset + c] = f;
                 }
                 f = far;
