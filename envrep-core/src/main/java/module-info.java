@@ -16,6 +16,7 @@ module io.envrep.core {
     exports io.envrep.core.sdf;
     exports io.envrep.core.inflation;
     exports io.envrep.core.costmap;
+    exports io.envrep.core.occupancy;
     exports io.envrep.core.io;
     exports io.envrep.core.picture;
 }

@@ -1,0 +1,92 @@
+package io.envrep.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import io.envrep.core.grid.CellState;
+import io.envrep.core.grid.OccupancyGrid;
+import io.envrep.core.grid.WorldPoint;
+import io.envrep.core.io.RosMap;
+import java.io.IOException;
+import java.io.OutputStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.zip.GZIPOutputStream;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** {@code envrep scans} on a generated log: a robot in a 6 m x 4 m room scanning its walls from two poses. */
+class ScansCommandTest {
+
+    @TempDir
+    Path dir;
+
+    /** Ranges of a 180-beam CARMEN scan (beam i at theta - 90 deg + i deg) from (x, y, theta) in the room. */
+    static String roomScan(double x, double y, double theta) {
+        StringBuilder sb = new StringBuilder("FLASER 180");
+        for (int i = 0; i < 180; i++) {
+            double a = theta - Math.PI / 2 + i * Math.PI / 180;
+            double c = Math.cos(a);
+            double s = Math.sin(a);
+            double t = Double.POSITIVE_INFINITY;
+            if (c > 1e-9) {
+                t = Math.min(t, (6 - x) / c);
+            } else if (c < -1e-9) {
+                t = Math.min(t, -x / c);
+            }
+            if (s > 1e-9) {
+                t = Math.min(t, (4 - y) / s);
+            } else if (s < -1e-9) {
+                t = Math.min(t, -y / s);
+            }
+            sb.append(' ').append(i == 45 ? 81.83 : Math.round(t * 1000) / 1000.0);
+        }
+        sb.append(' ').append(x).append(' ').append(y).append(' ').append(theta).append(' ').append(x).append(' ')
+                .append(y).append(' ').append(theta).append(" 1.0 pippo 1.0\n");
+        return sb.toString();
+    }
+
+    @Test
+    void scans_roomLog_buildsItsWallsAndFreeInside() throws IOException {
+        Path log = dir.resolve("room.log.gz");
+        try (OutputStream out = new GZIPOutputStream(Files.newOutputStream(log))) {
+            out.write(("# generated\n" + roomScan(2, 2, 0) + "ODOM 2 2 0 0 0 0 1 pippo 1\n" + roomScan(4, 2, Math.PI))
+                    .getBytes(StandardCharsets.US_ASCII));
+        }
+        Path map = dir.resolve("room.yaml");
+        DemoCommandTest.Result r = DemoCommandTest.run("scans", log.toString(), "--resolution", "0.05", "--out",
+                map.toString(), "--picture", dir.resolve("room.png").toString(), "--json");
+        assertEquals(0, r.code(), r.err());
+        JsonNode j = new ObjectMapper().readTree(r.out());
+        assertEquals(2, j.get("scans").asInt());
+        OccupancyGrid grid = RosMap.read(map).grid();
+        // the room's inside is free, its right wall (x = 6) occupied where the beams hit it
+        var inside = grid.geometry().worldToCell(new WorldPoint(3.0, 2.02)).orElseThrow();
+        assertEquals(CellState.FREE, grid.state(inside.row(), inside.col()));
+        var wall = grid.geometry().worldToCell(new WorldPoint(6.0, 2.02)).orElseThrow();
+        assertEquals(CellState.OCCUPIED, grid.state(wall.row(), wall.col()));
+        assertTrue(j.get("occupied").asInt() > 100 && j.get("free").asInt() > 2000, r.out());
+        assertTrue(Files.exists(dir.resolve("room.png")));
+    }
+
+    @Test
+    void scans_malformedLog_exitsDataErrorAndWritesNothing() throws IOException {
+        Path log = dir.resolve("bad.log");
+        Files.writeString(log, "FLASER 180 1 2 3\n");
+        DemoCommandTest.Result r = DemoCommandTest.run("scans", log.toString(), "--resolution", "0.05", "--out",
+                dir.resolve("m.yaml").toString());
+        assertEquals(3, r.code());
+        assertEquals(log + ": line 1: FLASER with 180 readings needs 191 fields, got 5\n", r.err().replace("envrep: ",
+                ""));
+        assertFalse(Files.exists(dir.resolve("m.yaml")));
+        Files.writeString(log, "# nothing\n");
+        assertEquals(3, DemoCommandTest.run("scans", log.toString(), "--resolution", "0.05", "--out",
+                dir.resolve("m.yaml").toString()).code());
+        assertEquals(2, DemoCommandTest.run("scans", log.toString(), "--resolution", "-1", "--out",
+                dir.resolve("m.yaml").toString()).code());
+    }
+}

@@ -1,0 +1,177 @@
+package io.envrep.core.occupancy;
+
+import io.envrep.core.grid.Cell;
+import io.envrep.core.grid.GridGeometry;
+import io.envrep.core.grid.OccupancyGrid;
+import io.envrep.core.grid.WorldPoint;
+import java.util.Objects;
+import java.util.Optional;
+
+/**
+ * Cells along a segment, in grid units (cell (r, c) covers {@code [c, c + 1) x [r, r + 1)}).
+ *
+ * <p>{@link Traversal#EXACT} (Amanatides and Woo 1987) visits exactly the cells that contain a point of the segment,
+ * with the grid's half-open rule: a point on a cell's lower or left edge belongs to that cell. So a segment along a
+ * cell edge visits the cells above or right of it, and a segment through a corner steps diagonally when it moves
+ * up-right or down-left (the corner point belongs to one cell only), and through the cell that owns the corner
+ * when it moves up-left or down-right. Crossings are compared by cross-multiplication, so these ties are exact
+ * whenever the products are (for example on dyadic coordinates). {@link Traversal#BRESENHAM} is the integer line
+ * between the two end cells, as nav2's LineIterator and grid_map's LineIterator draw it.
+ */
+public final class RayTracer {
+
+    /** How cells along a segment are chosen. */
+    public enum Traversal {
+        /** Every cell the segment passes through (Amanatides-Woo). */
+        EXACT,
+        /** Bresenham's line between the end cells. */
+        BRESENHAM
+    }
+
+    /** Receives visited cells. */
+    @FunctionalInterface
+    public interface CellVisitor {
+        /**
+         * Visits one cell (possibly outside the grid: callers clip).
+         *
+         * @param row row index
+         * @param col column index
+         * @return false to stop the traversal
+         */
+        boolean visit(int row, int col);
+    }
+
+    private RayTracer() {
+    }
+
+    /**
+     * Visits the cells of the segment from {@code (x0, y0)} to {@code (x1, y1)} in grid units, in order from the
+     * start, start and end cells included.
+     *
+     * @param x0        start, columns
+     * @param y0        start, rows
+     * @param x1        end, columns
+     * @param y1        end, rows
+     * @param traversal exact or Bresenham
+     * @param visitor   receives the cells
+     * @throws IllegalArgumentException if a coordinate is not finite
+     */
+    public static void traverse(double x0, double y0, double x1, double y1, Traversal traversal,
+            CellVisitor visitor) {
+        if (!Double.isFinite(x0) || !Double.isFinite(y0) || !Double.isFinite(x1) || !Double.isFinite(y1)) {
+            throw new IllegalArgumentException("segment coordinates must be finite, got (" + x0 + ", " + y0 + ") -> ("
+                    + x1 + ", " + y1 + ")");
+        }
+        if (traversal == Traversal.BRESENHAM) {
+            bresenham((int) Math.floor(x0), (int) Math.floor(y0), (int) Math.floor(x1), (int) Math.floor(y1),
+                    visitor);
+        } else {
+            exact(x0, y0, x1, y1, visitor);
+        }
+    }
+
+    private static void exact(double x0, double y0, double x1, double y1, CellVisitor visitor) {
+        int cx = (int) Math.floor(x0);
+        int cy = (int) Math.floor(y0);
+        int ex = (int) Math.floor(x1);
+        int ey = (int) Math.floor(y1);
+        double dx = x1 - x0;
+        double dy = y1 - y0;
+        int sx = dx > 0 ? 1 : dx < 0 ? -1 : 0;
+        int sy = dy > 0 ? 1 : dy < 0 ? -1 : 0;
+        double adx = Math.abs(dx);
+        double ady = Math.abs(dy);
+        if (!visitor.visit(cy, cx)) {
+            return;
+        }
+        int steps = Math.abs(ex - cx) + Math.abs(ey - cy);
+        for (int i = 0; i < steps && (cx != ex || cy != ey); i++) {
+            boolean stepX;
+            boolean stepY;
+            if (cx == ex) {
+                stepX = false;
+                stepY = true;
+            } else if (cy == ey) {
+                stepX = true;
+                stepY = false;
+            } else {
+                // the next boundary: moving up it is the next integer, moving down the current cell's own edge
+                double nx = Math.abs((sx > 0 ? cx + 1 : cx) - x0);
+                double ny = Math.abs((sy > 0 ? cy + 1 : cy) - y0);
+                double c = nx * ady - ny * adx;
+                if (c < 0) {
+                    stepX = true;
+                    stepY = false;
+                } else if (c > 0) {
+                    stepX = false;
+                    stepY = true;
+                } else if (sx == sy) {
+                    stepX = true;
+                    stepY = true;
+                } else {
+                    // through a corner moving up-left or down-right: the upward move owns the corner first
+                    stepX = sx > 0;
+                    stepY = sy > 0;
+                }
+            }
+            if (stepX) {
+                cx += sx;
+            }
+            if (stepY) {
+                cy += sy;
+            }
+            if (!visitor.visit(cy, cx)) {
+                return;
+            }
+        }
+    }
+
+    private static void bresenham(int x0, int y0, int x1, int y1, CellVisitor visitor) {
+        int dx = Math.abs(x1 - x0);
+        int dy = Math.abs(y1 - y0);
+        int sx = x0 < x1 ? 1 : -1;
+        int sy = y0 < y1 ? 1 : -1;
+        int err = dx - dy;
+        int x = x0;
+        int y = y0;
+        while (true) {
+            if (!visitor.visit(y, x) || (x == x1 && y == y1)) {
+                return;
+            }
+            int e2 = 2 * err;
+            if (e2 > -dy) {
+                err -= dy;
+                x += sx;
+            }
+            if (e2 < dx) {
+                err += dx;
+                y += sy;
+            }
+        }
+    }
+
+    /**
+     * The first occupied cell along a segment in world coordinates (the exact traversal), as a first-hit raycast.
+     *
+     * @param grid the grid
+     * @param from the start point
+     * @param to   the end point
+     * @return the first occupied cell inside the grid, or empty if the segment is clear
+     */
+    public static Optional<Cell> firstHit(OccupancyGrid grid, WorldPoint from, WorldPoint to) {
+        Objects.requireNonNull(grid, "grid");
+        GridGeometry g = grid.geometry();
+        double[] a = g.worldToGrid(from);
+        double[] b = g.worldToGrid(to);
+        double res = g.resolution();
+        Cell[] hit = new Cell[1];
+        traverse(a[0] / res, a[1] / res, b[0] / res, b[1] / res, Traversal.EXACT, (row, col) -> {
+            if (g.contains(row, col) && grid.isOccupied(row, col)) {
+                hit[0] = new Cell(row, col);
+                return false;
+            }
+            return true;
+        });
+        return Optional.ofNullable(hit[0]);
+    }
+}

@@ -1,0 +1,133 @@
+package io.envrep.core.occupancy;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.envrep.core.grid.CellState;
+import io.envrep.core.grid.GridGeometry;
+import io.envrep.core.grid.OccupancyGrid;
+import io.envrep.core.grid.Pose2D;
+import java.util.List;
+import net.jqwik.api.ForAll;
+import net.jqwik.api.Property;
+import net.jqwik.api.constraints.DoubleRange;
+import net.jqwik.api.constraints.Size;
+import org.junit.jupiter.api.Test;
+
+class LogOddsGridTest {
+
+    private static final SensorModel WIDE = new SensorModel(0.7, 0.4, 1e-4, 1 - 1e-4);
+
+    /**
+     * Seed section 3's proposition: k sequential Bayes updates equal one update by the summed log-likelihood
+     * ratios (before clamping), and both equal Bayes' rule applied k times to the probability.
+     */
+    @Property(tries = 300, seed = "20261213")
+    void sequentialUpdates_equalOneSummedUpdate(@ForAll @Size(min = 1, max = 12) List<@DoubleRange(min = 0.2, max = 0.8) Double> likelihoods) {
+        LogOddsGrid sequential = LogOddsGrid.of(GridGeometry.of(1, 2, 1.0), WIDE);
+        double sum = 0;
+        double p = 0.5;
+        for (double q : likelihoods) {
+            // an observation with p(z | occ) = q, p(z | free) = 1 - q
+            double ratio = Math.log(q / (1 - q));
+            sequential.update(0, 0, (float) ratio);
+            sum += ratio;
+            p = q * p / (q * p + (1 - q) * (1 - p));
+        }
+        sequential.update(0, 1, (float) sum);
+        assertEquals(sequential.logOdds(0, 1), sequential.logOdds(0, 0), 1e-4);
+        assertEquals(p, sequential.probability(0, 0), 1e-4);
+    }
+
+    /** OctoMap (ANCHORS 5.1): hits from unknown 0.7, 0.8448, 0.9270, 0.9674, 0.971; misses 0.4 ... 0.1192. */
+    @Test
+    void octomapSequences_hitsAndMissesFromUnknown() {
+        LogOddsGrid g = LogOddsGrid.of(GridGeometry.of(1, 2, 1.0), SensorModel.OCTOMAP);
+        double[] hits = {0.7, 0.8448, 0.9270, 0.9674, 0.971, 0.971};
+        double[] misses = {0.4, 0.3077, 0.2286, 0.1649, 0.1192, 0.1192};
+        assertEquals(0.5, g.probability(0, 0));
+        for (int k = 0; k < hits.length; k++) {
+            g.hit(0, 0);
+            g.miss(0, 1);
+            assertEquals(hits[k], g.probability(0, 0), 1e-4, "hit " + (k + 1));
+            assertEquals(misses[k], g.probability(0, 1), 1e-4, "miss " + (k + 1));
+        }
+        assertEquals(0.847298, SensorModel.OCTOMAP.hitLogOdds(), 1e-6);
+        assertEquals(-0.405465, SensorModel.OCTOMAP.missLogOdds(), 1e-6);
+        assertEquals(-2.000028, SensorModel.OCTOMAP.minLogOdds(), 1e-5);
+        assertEquals(3.511031, SensorModel.OCTOMAP.maxLogOdds(), 1e-5);
+    }
+
+    @Test
+    void insert_marksMissesAlongTheBeamAndAHitAtItsEnd() {
+        LogOddsGrid g = LogOddsGrid.of(GridGeometry.of(10, 10, 1.0), SensorModel.OCTOMAP);
+        // one beam along +x from (0.5, 0.5) to (5.5, 0.5)
+        LaserScan scan = new LaserScan(new Pose2D(0.5, 0.5, 0), 0, 1, new float[] {5f}, 30);
+        assertEquals(6, g.insert(scan, 0, RayTracer.Traversal.EXACT));
+        for (int c = 0; c < 5; c++) {
+            assertEquals(0.4, g.probability(0, c), 1e-6, "miss at col " + c);
+        }
+        assertEquals(0.7, g.probability(0, 5), 1e-6);
+        assertTrue(Float.isNaN(g.logOdds(0, 6)));
+        OccupancyGrid trinary = g.toGrid();
+        assertEquals(CellState.OCCUPIED, trinary.state(0, 5));
+        assertEquals(CellState.FREE, trinary.state(0, 4));
+        assertEquals(CellState.UNKNOWN, trinary.state(3, 3));
+        assertEquals(70, g.toRosValues().value(0, 5));
+        assertEquals(-1, g.toRosValues().value(3, 3));
+    }
+
+    @Test
+    void insert_cellBothHitAndMissedInOneScan_countsAsHitOnce() {
+        LogOddsGrid g = LogOddsGrid.of(GridGeometry.of(10, 10, 1.0), SensorModel.OCTOMAP);
+        // beam 0 ends in cell (0, 3); beam 1 (same direction, longer) passes through it
+        LaserScan scan = new LaserScan(new Pose2D(0.5, 0.5, 0), 0, 1e-9, new float[] {3f, 6f}, 30);
+        g.insert(scan, 0, RayTracer.Traversal.EXACT);
+        assertEquals(0.7, g.probability(0, 3), 1e-6);
+        assertEquals(0.4, g.probability(0, 2), 1e-6, "missed by both beams, updated once");
+        assertEquals(0.7, g.probability(0, 6), 1e-6);
+    }
+
+    @Test
+    void insert_noReturnBeam_clearsToTheClearRangeAndMarksNoHit() {
+        LogOddsGrid g = LogOddsGrid.of(GridGeometry.of(10, 10, 1.0), SensorModel.OCTOMAP);
+        LaserScan scan = new LaserScan(new Pose2D(0.5, 0.5, Math.PI / 2), 0, 1, new float[] {81.83f}, 50);
+        g.insert(scan, 3.0, RayTracer.Traversal.EXACT);
+        for (int r = 0; r <= 3; r++) {
+            assertEquals(0.4, g.probability(r, 0), 1e-6);
+        }
+        assertTrue(Float.isNaN(g.logOdds(4, 0)));
+        LogOddsGrid none = LogOddsGrid.of(GridGeometry.of(10, 10, 1.0), SensorModel.OCTOMAP);
+        assertEquals(0, none.insert(scan, 0, RayTracer.Traversal.EXACT));
+    }
+
+    @Test
+    void growingGrid_growsToHoldEveryScan_andKeepsWhatItHad() {
+        LogOddsGrid g = LogOddsGrid.growing(0.1, SensorModel.OCTOMAP);
+        g.insert(new LaserScan(new Pose2D(0, 0, 0), 0, 1, new float[] {2.05f}, 30), 0, RayTracer.Traversal.EXACT);
+        GridGeometry first = g.geometry();
+        int hitRow = first.worldToCell(new io.envrep.core.grid.WorldPoint(2.05, 0.01)).orElseThrow().row();
+        int hitCol = first.worldToCell(new io.envrep.core.grid.WorldPoint(2.05, 0.01)).orElseThrow().col();
+        assertEquals(0.7, g.probability(hitRow, hitCol), 1e-6);
+        g.insert(new LaserScan(new Pose2D(0, 0, Math.PI), 0, 1, new float[] {20.05f}, 30), 0, RayTracer.Traversal.EXACT);
+        GridGeometry second = g.geometry();
+        assertTrue(second.cols() > first.cols());
+        var again = second.worldToCell(new io.envrep.core.grid.WorldPoint(2.05, 0.01)).orElseThrow();
+        assertEquals(0.7, g.probability(again.row(), again.col()), 1e-6, "the first hit moved with the origin");
+        var far = second.worldToCell(new io.envrep.core.grid.WorldPoint(-20.05, 0.01)).orElseThrow();
+        assertEquals(0.7, g.probability(far.row(), far.col()), 1e-6);
+    }
+
+    @Test
+    void badInput_isRefused() {
+        assertThrows(IllegalArgumentException.class, () -> new SensorModel(0.4, 0.4, 0.1, 0.9));
+        assertThrows(IllegalArgumentException.class, () -> new LaserScan(Pose2D.ORIGIN, 0, 0, new float[1], 10));
+        assertThrows(IllegalArgumentException.class, () -> new LaserScan(Pose2D.ORIGIN, 0, 1, new float[1], -1));
+        LogOddsGrid g = LogOddsGrid.of(GridGeometry.of(2, 2, 1.0), SensorModel.OCTOMAP);
+        assertThrows(IllegalArgumentException.class, () -> g.insert(new LaserScan(Pose2D.ORIGIN, 0, 1, new float[1],
+                10), -1, RayTracer.Traversal.EXACT));
+        assertThrows(IllegalArgumentException.class, () -> g.toGrid(0.4, 0.6));
+        assertThrows(IllegalArgumentException.class, () -> LogOddsGrid.growing(0, SensorModel.OCTOMAP));
+    }
+}
