@@ -468,41 +468,63 @@ public final class RosMap {
         int h = img.height();
         double max = img.maxValue();
         byte[] out = new byte[w * h];
-        boolean nav2 = rule == ThresholdRule.NAV2;
-        double occ = m.occupiedThresh();
-        double free = m.freeThresh();
+        if (img.alpha() == null && img.maxValue() <= 1023) {
+            // DESIGN NOTE: at most 1024 distinct grey values: decide each once and look pixels up (the warehouse
+            // map loaded 27x slower than reading its bytes with the per-pixel arithmetic below).
+            byte[] table = new byte[img.maxValue() + 1];
+            for (int v = 0; v <= img.maxValue(); v++) {
+                table[v] = valueOf(v, false, max, m, rule);
+            }
+            char[] samples = img.samples();
+            for (int j = 0; j < h; j++) {
+                int src = j * w;
+                int dst = (h - 1 - j) * w;
+                for (int x = 0; x < w; x++) {
+                    out[dst + x] = table[samples[src + x]];
+                }
+            }
+            return out;
+        }
         for (int j = 0; j < h; j++) {
             int src = j * w;
             int dst = (h - 1 - j) * w;
             for (int x = 0; x < w; x++) {
                 int v = img.samples()[src + x];
                 boolean transparent = img.alpha() != null && (img.alpha()[src + x] & 0xFF) < 255;
-                int value;
-                if (m.mode() == Mode.RAW) {
-                    int raw = max == 255 ? v : (int) Math.round(v * 255.0 / max);
-                    value = raw <= 100 ? raw : -1;
-                } else if (transparent) {
-                    value = -1;
-                } else {
-                    double p = m.negate() ? v / max : (max - v) / max;
-                    boolean isOcc = nav2 ? p >= occ : p > occ;
-                    boolean isFree = nav2 ? p <= free : p < free;
-                    if (isOcc) {
-                        value = 100;
-                    } else if (isFree) {
-                        value = 0;
-                    } else if (m.mode() == Mode.TRINARY) {
-                        value = -1;
-                    } else if (nav2) {
-                        value = (int) Math.round((p - free) / (occ - free) * 100.0);
-                    } else {
-                        value = (int) (1 + 98 * (p - free) / (occ - free));
-                    }
-                }
-                out[dst + x] = (byte) value;
+                out[dst + x] = valueOf(v, transparent, max, m, rule);
             }
         }
         return out;
+    }
+
+    /** The occupancy value of one pixel (see the class comment). */
+    private static byte valueOf(int v, boolean transparent, double max, Metadata m, ThresholdRule rule) {
+        boolean nav2 = rule == ThresholdRule.NAV2;
+        double occ = m.occupiedThresh();
+        double free = m.freeThresh();
+        int value;
+        if (m.mode() == Mode.RAW) {
+            int raw = max == 255 ? v : (int) Math.round(v * 255.0 / max);
+            value = raw <= 100 ? raw : -1;
+        } else if (transparent) {
+            value = -1;
+        } else {
+            double p = m.negate() ? v / max : (max - v) / max;
+            boolean isOcc = nav2 ? p >= occ : p > occ;
+            boolean isFree = nav2 ? p <= free : p < free;
+            if (isOcc) {
+                value = 100;
+            } else if (isFree) {
+                value = 0;
+            } else if (m.mode() == Mode.TRINARY) {
+                value = -1;
+            } else if (nav2) {
+                value = (int) Math.round((p - free) / (occ - free) * 100.0);
+            } else {
+                value = (int) (1 + 98 * (p - free) / (occ - free));
+            }
+        }
+        return (byte) value;
     }
 
     private static Object required(Path yaml, Map<?, ?> map, String key) {
