@@ -67,25 +67,29 @@ public final class PgmCodec {
                         + bytesPerSample + " byte(s) per sample needs " + need + " bytes after the header (byte "
                         + in.pos + "), got " + have);
             }
-            samples = new char[n];
             int p = in.pos;
             if (bytesPerSample == 1) {
-                for (int i = 0; i < n; i++) {
-                    samples[i] = (char) (data[p + i] & 0xFF);
+                // 8-bit: the samples stay in the file's bytes; only a maxval below 255 needs a check
+                if (maxValue < 255) {
+                    for (int i = 0; i < n; i++) {
+                        if ((data[p + i] & 0xFF) > maxValue) {
+                            throw new MapFormatException(source + ": byte " + (p + i) + ": sample "
+                                    + (data[p + i] & 0xFF) + " exceeds maxval " + maxValue);
+                        }
+                    }
                 }
-            } else {
-                for (int i = 0; i < n; i++) {
-                    samples[i] = (char) (((data[p + 2 * i] & 0xFF) << 8) | (data[p + 2 * i + 1] & 0xFF));
-                }
+                return new GreyImage((int) width, (int) height, (int) maxValue, null, data, p, null);
             }
+            samples = new char[n];
             for (int i = 0; i < n; i++) {
+                samples[i] = (char) (((data[p + 2 * i] & 0xFF) << 8) | (data[p + 2 * i + 1] & 0xFF));
                 if (samples[i] > maxValue) {
-                    throw new MapFormatException(source + ": byte " + (p + (long) i * bytesPerSample) + ": sample "
-                            + (int) samples[i] + " exceeds maxval " + maxValue);
+                    throw new MapFormatException(source + ": byte " + (p + 2L * i) + ": sample " + (int) samples[i]
+                            + " exceeds maxval " + maxValue);
                 }
             }
         }
-        return new GreyImage((int) width, (int) height, (int) maxValue, samples, null);
+        return new GreyImage((int) width, (int) height, (int) maxValue, samples, null, 0, null);
     }
 
     /**

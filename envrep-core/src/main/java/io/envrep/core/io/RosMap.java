@@ -460,7 +460,7 @@ public final class RosMap {
                 }
             }
         }
-        return new GreyImage(w, h, colourBands >= 3 ? 3 * maxValue : maxValue, samples, alpha);
+        return new GreyImage(w, h, colourBands >= 3 ? 3 * maxValue : maxValue, samples, null, 0, alpha);
     }
 
     private static byte[] toValues(GreyImage img, Metadata m, ThresholdRule rule) {
@@ -475,12 +475,20 @@ public final class RosMap {
             for (int v = 0; v <= img.maxValue(); v++) {
                 table[v] = valueOf(v, false, max, m, rule);
             }
-            char[] samples = img.samples();
             for (int j = 0; j < h; j++) {
                 int src = j * w;
                 int dst = (h - 1 - j) * w;
-                for (int x = 0; x < w; x++) {
-                    out[dst + x] = table[samples[src + x]];
+                if (img.bytes() != null) {
+                    byte[] b = img.bytes();
+                    int o = img.offset() + src;
+                    for (int x = 0; x < w; x++) {
+                        out[dst + x] = table[b[o + x] & 0xFF];
+                    }
+                } else {
+                    char[] samples = img.samples();
+                    for (int x = 0; x < w; x++) {
+                        out[dst + x] = table[samples[src + x]];
+                    }
                 }
             }
             return out;
@@ -489,7 +497,7 @@ public final class RosMap {
             int src = j * w;
             int dst = (h - 1 - j) * w;
             for (int x = 0; x < w; x++) {
-                int v = img.samples()[src + x];
+                int v = img.sample(src + x);
                 boolean transparent = img.alpha() != null && (img.alpha()[src + x] & 0xFF) < 255;
                 out[dst + x] = valueOf(v, transparent, max, m, rule);
             }

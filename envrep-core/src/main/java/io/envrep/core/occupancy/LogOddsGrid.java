@@ -266,10 +266,14 @@ public final class LogOddsGrid {
         if (!empty && c0 >= 0 && r0 >= 0 && c1 < geometry.cols() && r1 < geometry.rows()) {
             return;
         }
-        long newC0 = empty ? c0 - GROWTH_MARGIN : Math.min(0, c0 - GROWTH_MARGIN);
-        long newR0 = empty ? r0 - GROWTH_MARGIN : Math.min(0, r0 - GROWTH_MARGIN);
-        long newC1 = empty ? c1 + GROWTH_MARGIN : Math.max(geometry.cols() - 1, c1 + GROWTH_MARGIN);
-        long newR1 = empty ? r1 + GROWTH_MARGIN : Math.max(geometry.rows() - 1, r1 + GROWTH_MARGIN);
+        // grow geometrically (by half the current size on the side that overflows), so that n scans cost
+        // O(log n) reallocations, not one per scan at the frontier
+        long marginC = empty ? GROWTH_MARGIN : Math.max(GROWTH_MARGIN, geometry.cols() / 2);
+        long marginR = empty ? GROWTH_MARGIN : Math.max(GROWTH_MARGIN, geometry.rows() / 2);
+        long newC0 = empty ? c0 - marginC : c0 < 0 ? c0 - marginC : 0;
+        long newR0 = empty ? r0 - marginR : r0 < 0 ? r0 - marginR : 0;
+        long newC1 = empty ? c1 + marginC : c1 >= geometry.cols() ? c1 + marginC : geometry.cols() - 1;
+        long newR1 = empty ? r1 + marginR : r1 >= geometry.rows() ? r1 + marginR : geometry.rows() - 1;
         long cols = newC1 - newC0 + 1;
         long rows = newR1 - newR0 + 1;
         if (rows * cols > GridGeometry.MAX_CELLS || rows > Integer.MAX_VALUE || cols > Integer.MAX_VALUE) {

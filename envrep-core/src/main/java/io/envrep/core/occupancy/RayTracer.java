@@ -85,6 +85,10 @@ public final class RayTracer {
             return;
         }
         int steps = Math.abs(ex - cx) + Math.abs(ey - cy);
+        // distances from the start to the next x and y boundaries (moving up: the next integer; moving down: the
+        // current cell's own edge); each grows by one cell per step along its axis
+        double nx = sx > 0 ? cx + 1 - x0 : x0 - cx;
+        double ny = sy > 0 ? cy + 1 - y0 : y0 - cy;
         for (int i = 0; i < steps && (cx != ex || cy != ey); i++) {
             boolean stepX;
             boolean stepY;
@@ -95,30 +99,17 @@ public final class RayTracer {
                 stepX = true;
                 stepY = false;
             } else {
-                // the next boundary: moving up it is the next integer, moving down the current cell's own edge
-                double nx = Math.abs((sx > 0 ? cx + 1 : cx) - x0);
-                double ny = Math.abs((sy > 0 ? cy + 1 : cy) - y0);
                 double c = nx * ady - ny * adx;
-                if (c < 0) {
-                    stepX = true;
-                    stepY = false;
-                } else if (c > 0) {
-                    stepX = false;
-                    stepY = true;
-                } else if (sx == sy) {
-                    stepX = true;
-                    stepY = true;
-                } else {
-                    // through a corner moving up-left or down-right: the upward move owns the corner first
-                    stepX = sx > 0;
-                    stepY = sy > 0;
-                }
+                stepX = c < 0 || (c == 0 && (sx == sy || sx > 0));
+                stepY = c > 0 || (c == 0 && (sx == sy || sy > 0));
             }
             if (stepX) {
                 cx += sx;
+                nx += 1;
             }
             if (stepY) {
                 cy += sy;
+                ny += 1;
             }
             if (!visitor.visit(cy, cx)) {
                 return;
