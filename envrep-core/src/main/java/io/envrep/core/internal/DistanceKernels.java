@@ -174,6 +174,18 @@ public final class DistanceKernels {
     private static final int COLUMN_BAND = 256;
     /** Cells per band of the parallel row pass. */
     private static final int ROW_BAND_CELLS = 1 << 16;
+    /** The codes whose flag is set, ascending. */
+    private static int[] seedCodes(boolean[] seed) {
+        int n = 0;
+        int[] codes = new int[256];
+        for (int i = 0; i < 256; i++) {
+            if (seed[i]) {
+                codes[n++] = i;
+            }
+        }
+        return java.util.Arrays.copyOf(codes, n);
+    }
+
     /** Marks a position without a parabola in {@link #buildEnvelope}. */
     private static final int ABSENT = Integer.MAX_VALUE;
 
@@ -187,16 +199,34 @@ public final class DistanceKernels {
     }
 
     /** As above with "no seed in this column" written as {@code none} ({@code >= rows}, far below overflow). */
+    /** As above, with "no seed in this column" written as {@code none} ({@code >= rows}, far below overflow). */
     private static void verticalDistances(byte[] codes, int rows, int cols, boolean[] seed, int[] out, int c0,
             int c1, int none) {
         for (int c = c0; c < c1; c++) {
             out[c] = seed[codes[c] & 0xFF] ? 0 : none;
         }
-        for (int r = 1; r < rows; r++) {
-            int offset = r * cols;
-            int above = offset - cols;
-            for (int c = c0; c < c1; c++) {
-                out[offset + c] = seed[codes[offset + c] & 0xFF] ? 0 : Math.min(out[above + c] + 1, none);
+        int[] seedCodes = seedCodes(seed);
+        if (seedCodes.length <= 2) {
+            // DESIGN NOTE: with one or two seed codes the test is arithmetic ((b ^ v) - 1 >>> 31 is 1 iff b == v),
+            // so this loop has no table lookup and no branch, which lets the JIT vectorise it.
+            int v1 = seedCodes.length == 0 ? 256 : seedCodes[0]; // 256 matches no byte
+            int v2 = seedCodes.length < 2 ? v1 : seedCodes[1];
+            for (int r = 1; r < rows; r++) {
+                int offset = r * cols;
+                int above = offset - cols;
+                for (int c = c0; c < c1; c++) {
+                    int b = codes[offset + c] & 0xFF;
+                    int isSeed = (((b ^ v1) - 1) >>> 31) | (((b ^ v2) - 1) >>> 31);
+                    out[offset + c] = Math.min(out[above + c] + 1, none) & (isSeed - 1);
+                }
+            }
+        } else {
+            for (int r = 1; r < rows; r++) {
+                int offset = r * cols;
+                int above = offset - cols;
+                for (int c = c0; c < c1; c++) {
+                    out[offset + c] = seed[codes[offset + c] & 0xFF] ? 0 : Math.min(out[above + c] + 1, none);
+                }
             }
         }
         for (int r = rows - 2; r >= 0; r--) {
@@ -242,13 +272,16 @@ public final class DistanceKernels {
                 site[0] = u;
                 start[0] = 0;
             } else {
+                // DESIGN NOTE: the separator's integer division dominated the row pass; a double division is exact
+                // here: the quotient is >= start[k] >= 0 (the pop loop left s at least as low at start[k]) and only
+                // matters below n < 2^17, where its rounding error (< 2^-36) is smaller than the distance
+                // 1 / (2 (u - s)) from any non-integer quotient to the next integer, so truncation is the floor.
                 int s = site[k];
-                long num = (long) u * u - (long) s * s + fu - (long) f[s];
-                long w = 1 + Math.floorDiv(num, 2L * (u - s));
-                if (w < n) {
+                double q = ((double) u * u - (double) s * s + fu - f[s]) / (2.0 * (u - s));
+                if (q < n - 1) {
                     k++;
                     site[k] = u;
-                    start[k] = (int) w;
+                    start[k] = 1 + (int) q;
                 }
             }
         }
