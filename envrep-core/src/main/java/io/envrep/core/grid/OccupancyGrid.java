@@ -12,6 +12,20 @@ import java.util.Objects;
  */
 public final class OccupancyGrid {
 
+    static {
+        io.envrep.core.internal.GridAccess.register(new io.envrep.core.internal.GridAccess.Factory() {
+            @Override
+            public OccupancyGrid grid(GridGeometry geometry, byte[] codes) {
+                return new OccupancyGrid(geometry, codes);
+            }
+
+            @Override
+            public OccupancyValues values(GridGeometry geometry, byte[] values) {
+                return OccupancyValues.trusted(geometry, values);
+            }
+        });
+    }
+
     private final GridGeometry geometry;
     private final byte[] codes;
 

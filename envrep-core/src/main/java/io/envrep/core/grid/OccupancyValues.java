@@ -23,6 +23,11 @@ public final class OccupancyValues {
         this.values = values;
     }
 
+    /** Without copy or validation, for envrep's own readers (through {@code GridAccess}). */
+    static OccupancyValues trusted(GridGeometry geometry, byte[] values) {
+        return new OccupancyValues(geometry, values);
+    }
+
     /**
      * Values from an array, row-major, row 0 at the bottom (ROS data order).
      *

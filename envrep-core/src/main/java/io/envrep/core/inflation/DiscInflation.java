@@ -5,6 +5,7 @@ import io.envrep.core.distance.UnknownCells;
 import io.envrep.core.grid.CellState;
 import io.envrep.core.grid.GridGeometry;
 import io.envrep.core.internal.DilationKernel;
+import io.envrep.core.internal.GridAccess;
 import io.envrep.core.grid.OccupancyGrid;
 import io.envrep.core.sdf.SignedDistanceField;
 import java.util.Objects;
@@ -114,10 +115,11 @@ public final class DiscInflation {
             return inflate(grid, sdf, options);
         }
         GridGeometry g = grid.geometry();
-        OccupancyGrid.Builder b = OccupancyGrid.builder(g);
+        byte[] out = new byte[g.cellCount()];
         DilationKernel.dilate(grid.codesView(), g.rows(), g.cols(), unknownCells == UnknownCells.OCCUPIED, halfWidths,
-                b.codesView());
-        return b.build();
+                out);
+        // the kernel writes only input codes and OCCUPIED: valid by construction
+        return GridAccess.factory().grid(g, out);
     }
 
     /**
@@ -159,8 +161,7 @@ public final class DiscInflation {
         double threshold = sdf.storedScaleOf(radiusCells);
         int[] values = sdf.storedValuesView();
         byte[] src = grid.codesView();
-        OccupancyGrid.Builder b = OccupancyGrid.builder(grid.geometry());
-        byte[] dst = b.codesView();
+        byte[] dst = new byte[src.length];
         byte occupied = (byte) CellState.OCCUPIED.code();
         for (int i = 0; i < dst.length; i++) {
             int v = values[i];
@@ -168,7 +169,8 @@ public final class DiscInflation {
             boolean collides = v != Integer.MAX_VALUE && (closed ? v <= threshold : v < threshold);
             dst[i] = collides ? occupied : src[i];
         }
-        return b.build();
+        // input codes or OCCUPIED: valid by construction
+        return GridAccess.factory().grid(grid.geometry(), dst);
     }
 
     /**

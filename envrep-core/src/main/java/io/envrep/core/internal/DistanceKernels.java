@@ -233,10 +233,7 @@ public final class DistanceKernels {
             int offset = r * cols;
             int below = offset + cols;
             for (int c = c0; c < c1; c++) {
-                int fromBelow = out[below + c] + 1;
-                if (fromBelow < out[offset + c]) {
-                    out[offset + c] = fromBelow;
-                }
+                out[offset + c] = Math.min(out[offset + c], out[below + c] + 1);
             }
         }
     }

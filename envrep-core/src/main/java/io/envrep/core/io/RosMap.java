@@ -5,6 +5,7 @@ import io.envrep.core.grid.OccupancyGrid;
 import io.envrep.core.grid.OccupancyValues;
 import io.envrep.core.grid.Pose2D;
 import io.envrep.core.internal.GreyImage;
+import io.envrep.core.internal.GridAccess;
 import io.envrep.core.internal.PgmCodec;
 import java.awt.image.BufferedImage;
 import java.awt.image.Raster;
@@ -226,7 +227,8 @@ public final class RosMap {
         }
         GreyImage img = readImage(image, options.limits());
         GridGeometry g = new GridGeometry(img.height(), img.width(), m.resolution(), m.origin());
-        return new Loaded(OccupancyValues.of(g, toValues(img, m, options.rule())), m);
+        // toValues writes only -1..100: valid by construction
+        return new Loaded(GridAccess.factory().values(g, toValues(img, m, options.rule())), m);
     }
 
     /**

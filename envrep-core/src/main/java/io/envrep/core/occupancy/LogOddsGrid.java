@@ -6,6 +6,7 @@ import io.envrep.core.grid.OccupancyGrid;
 import io.envrep.core.grid.OccupancyValues;
 import io.envrep.core.grid.Pose2D;
 import io.envrep.core.grid.WorldPoint;
+import io.envrep.core.internal.GridAccess;
 import java.util.Arrays;
 import java.util.Objects;
 
@@ -333,14 +334,13 @@ public final class LogOddsGrid {
      * @return the grid
      */
     public OccupancyGrid toGrid() {
-        OccupancyGrid.Builder b = OccupancyGrid.builder(geometry);
-        byte[] codes = b.codesView();
+        byte[] codes = new byte[logOdds.length];
         for (int i = 0; i < codes.length; i++) {
             float l = logOdds[i];
             codes[i] = (byte) (Float.isNaN(l) ? CellState.UNKNOWN.code() : l >= 0 ? CellState.OCCUPIED.code()
                     : CellState.FREE.code());
         }
-        return b.build();
+        return GridAccess.factory().grid(geometry, codes);
     }
 
     /**
