@@ -69,14 +69,22 @@ final class AtomicOutputs {
             }
             return written;
         } catch (IOException ex) {
-            for (Path temp : temps.values()) {
-                try {
-                    Files.deleteIfExists(temp);
-                } catch (IOException ignored) {
-                    // best effort: the original failure is what the user needs to see
-                }
-            }
+            deleteTemps(temps);
             throw new CliException(CliException.FAILED, "cannot write output: " + ex, ex);
+        } catch (RuntimeException | Error ex) {
+            // a writer refused its data (for example a picture too large): leave nothing behind either
+            deleteTemps(temps);
+            throw ex;
+        }
+    }
+
+    private static void deleteTemps(Map<Path, Path> temps) {
+        for (Path temp : temps.values()) {
+            try {
+                Files.deleteIfExists(temp);
+            } catch (IOException ignored) {
+                // best effort: the original failure is what the user needs to see
+            }
         }
     }
 

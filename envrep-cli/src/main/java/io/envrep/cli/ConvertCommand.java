@@ -31,8 +31,8 @@ final class ConvertCommand implements Callable<Integer> {
             description = "for .yaml output: pgm (default) or png")
     private RosMap.ImageFormat imageFormat;
 
-    @Option(names = "--verbose", description = "print stack traces with errors")
-    private boolean verbose;
+    @Mixin
+    private Verbosity verbosity;
 
     @Override
     public Integer call() {

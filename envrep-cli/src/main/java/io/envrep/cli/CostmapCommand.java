@@ -91,8 +91,8 @@ final class CostmapCommand implements Callable<Integer> {
     @Mixin
     private MapInput input;
 
-    @Option(names = "--verbose", description = "print stack traces with errors")
-    private boolean verbose;
+    @Mixin
+    private Verbosity verbosity;
 
     @Override
     public Integer call() throws Exception {

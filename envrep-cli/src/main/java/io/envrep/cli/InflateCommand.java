@@ -52,8 +52,8 @@ final class InflateCommand implements Callable<Integer> {
     @Mixin
     private MapInput input;
 
-    @Option(names = "--verbose", description = "print stack traces with errors")
-    private boolean verbose;
+    @Mixin
+    private Verbosity verbosity;
 
     @Override
     public Integer call() {

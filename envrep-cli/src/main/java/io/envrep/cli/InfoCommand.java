@@ -34,8 +34,8 @@ final class InfoCommand implements Callable<Integer> {
             + "free, occupied, unknown")
     private boolean json;
 
-    @Option(names = "--verbose", description = "print stack traces with errors")
-    private boolean verbose;
+    @Mixin
+    private Verbosity verbosity;
 
     @Override
     public Integer call() throws Exception {

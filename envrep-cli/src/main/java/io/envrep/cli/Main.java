@@ -41,7 +41,11 @@ public final class Main {
             return CliException.USAGE;
         });
         cmd.setExecutionExceptionHandler((ex, commandLine, parseResult) -> {
-            boolean verbose = parseResult.expandedArgs().contains("--verbose");
+            CommandLine.ParseResult leaf = parseResult;
+            while (leaf.hasSubcommand()) {
+                leaf = leaf.subcommand();
+            }
+            boolean verbose = leaf.hasMatchedOption("--verbose");
             int code;
             String message;
             if (ex instanceof CliException) {
@@ -50,7 +54,11 @@ public final class Main {
             } else if (ex instanceof IllegalArgumentException) {
                 code = CliException.DATA;
                 message = ex.getMessage();
-            } else if (ex instanceof UncheckedIOException || ex instanceof java.io.IOException) {
+            } else if (ex instanceof java.util.zip.ZipException) {
+                code = CliException.DATA;
+                message = "corrupt compressed input: " + ex.getMessage();
+            } else if (ex instanceof IllegalStateException || ex instanceof UncheckedIOException
+                    || ex instanceof java.io.IOException) {
                 code = CliException.FAILED;
                 message = ex.getMessage();
             } else {

@@ -52,6 +52,7 @@ final class MapFiles {
                     return new Loaded(m.values(), List.of(path, image));
                 }
                 case "npy": {
+                    requireSizeWithin(path, in);
                     OccupancyGrid g = Npy.readGrid(Files.readAllBytes(path), path.toString(), in.limits(),
                             requireResolution(in, path), in.origin);
                     return new Loaded(OccupancyValues.of(g), List.of(path));
@@ -78,6 +79,16 @@ final class MapFiles {
         }
     }
 
+    /** A file much larger than the cell limit allows is refused before it is read into memory. */
+    private static void requireSizeWithin(Path path, MapInput in) throws IOException {
+        long size = Files.size(path);
+        long allowed = in.limits().maxCells() * 8 + (1 << 20);
+        if (size > allowed) {
+            throw new CliException(CliException.DATA, path + ": file of " + size + " bytes is larger than a map of at "
+                    + "most " + in.limits().maxCells() + " cells can be");
+        }
+    }
+
     private static double requireResolution(MapInput in, Path path) {
         if (in.resolution == null) {
             throw new CliException(CliException.USAGE, path + ": --resolution is required to read ." + extension(path)
@@ -87,6 +98,20 @@ final class MapFiles {
             throw new CliException(CliException.USAGE, "--resolution: must be finite and > 0, got " + in.resolution);
         }
         return in.resolution;
+    }
+
+    /**
+     * Checks, before any work, that an output path has a map format.
+     *
+     * @param out the output path
+     * @throws CliException USAGE for another extension
+     */
+    static void requireGridOutput(Path out) {
+        String ext = extension(out);
+        if (!List.of("yaml", "yml", "npy", "csv", "json", "png").contains(ext)) {
+            throw new CliException(CliException.USAGE, out + ": unknown output format '." + ext
+                    + "'; expected .yaml, .npy, .csv, .json or .png");
+        }
     }
 
     /**
@@ -103,8 +128,9 @@ final class MapFiles {
                 String imageName = base + (format == RosMap.ImageFormat.PNG ? ".png" : ".pgm");
                 Path image = out.resolveSibling(imageName);
                 GridGeometry g = values.geometry();
+                // scale images map 0..100 linearly onto the grey range: thresholds 0 and 1 read every value back
                 RosMap.Metadata meta = mode == RosMap.Mode.TRINARY ? RosMap.Metadata.savedTrinary(imageName, g)
-                        : new RosMap.Metadata(imageName, g.resolution(), g.origin(), false, 0.65, 0.25, mode);
+                        : new RosMap.Metadata(imageName, g.resolution(), g.origin(), false, 1.0, 0.0, mode);
                 outputs.add(image, o -> RosMap.writeImage(values, mode, format, o));
                 outputs.add(out, o -> {
                     OutputStreamWriter w = new OutputStreamWriter(o, StandardCharsets.UTF_8);
@@ -127,8 +153,7 @@ final class MapFiles {
                         GridPictures.defaultPixelsPerCell(values.geometry())), o));
                 break;
             default:
-                throw new CliException(CliException.USAGE, out + ": unknown output format '." + ext
-                        + "'; expected .yaml, .npy, .csv, .json or .png");
+                requireGridOutput(out);
         }
     }
 

@@ -27,7 +27,14 @@ final class MapInput {
     Long maxCells;
 
     ReadLimits limits() {
-        return maxCells == null ? ReadLimits.defaults() : new ReadLimits(maxCells);
+        if (maxCells == null) {
+            return ReadLimits.defaults();
+        }
+        if (maxCells < 1 || maxCells > io.envrep.core.grid.GridGeometry.MAX_CELLS) {
+            throw new CliException(CliException.USAGE, "--max-cells: must be in 1.."
+                    + io.envrep.core.grid.GridGeometry.MAX_CELLS + ", got " + maxCells);
+        }
+        return new ReadLimits(maxCells);
     }
 
     /** Parses "x,y,yaw". */

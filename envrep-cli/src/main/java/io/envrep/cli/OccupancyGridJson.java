@@ -118,6 +118,10 @@ final class OccupancyGridJson {
                     p.skipChildren();
                 }
             }
+        } catch (com.fasterxml.jackson.core.exc.InputCoercionException e) {
+            JsonLocation l = e.getLocation();
+            throw new MapFormatException(source + ": line " + l.getLineNr() + ", column " + l.getColumnNr()
+                    + ": number out of range: " + e.getOriginalMessage());
         } catch (JsonParseException e) {
             JsonLocation l = e.getLocation();
             throw new MapFormatException(source + ": line " + l.getLineNr() + ", column " + l.getColumnNr()
@@ -132,6 +136,13 @@ final class OccupancyGridJson {
         }
         if (!(resolution > 0) || !Double.isFinite(resolution)) {
             throw new MapFormatException(source + ": info.resolution must be finite and > 0, got " + resolution);
+        }
+        double norm = Math.sqrt(quaternion[0] * quaternion[0] + quaternion[1] * quaternion[1]
+                + quaternion[2] * quaternion[2] + quaternion[3] * quaternion[3]);
+        if (Math.abs(quaternion[0]) > 1e-9 || Math.abs(quaternion[1]) > 1e-9 || Math.abs(norm - 1) > 1e-6) {
+            throw new MapFormatException(source + ": info.origin.orientation must be a unit quaternion about z (x = y = "
+                    + "0), got (" + quaternion[0] + ", " + quaternion[1] + ", " + quaternion[2] + ", " + quaternion[3]
+                    + ")");
         }
         double yaw = Math.atan2(2 * (quaternion[3] * quaternion[2] + quaternion[0] * quaternion[1]),
                 1 - 2 * (quaternion[1] * quaternion[1] + quaternion[2] * quaternion[2]));

@@ -19,6 +19,7 @@ import java.util.LinkedHashMap;
 import java.util.Map;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.ParameterException;
@@ -69,8 +70,8 @@ final class ScansCommand implements Callable<Integer> {
     @Option(names = "--json", description = "print one JSON summary object")
     private boolean json;
 
-    @Option(names = "--verbose", description = "print stack traces with errors")
-    private boolean verbose;
+    @Mixin
+    private Verbosity verbosity;
 
     @Override
     public Integer call() throws Exception {
@@ -83,6 +84,10 @@ final class ScansCommand implements Callable<Integer> {
         if (!(clearRange >= 0) || !Double.isFinite(clearRange)) {
             throw new ParameterException(spec.commandLine(), "--clear-range: must be finite and >= 0, got "
                     + clearRange);
+        }
+        MapFiles.requireGridOutput(out);
+        if (picture != null && !MapFiles.extension(picture).equals("png")) {
+            throw new ParameterException(spec.commandLine(), "--picture: " + picture + " must be a .png file");
         }
         LogOddsGrid grid = LogOddsGrid.growing(resolution, SensorModel.OCTOMAP);
         boolean progress = !quiet && System.console() != null;
@@ -100,6 +105,8 @@ final class ScansCommand implements Callable<Integer> {
             });
         } catch (NoSuchFileException e) {
             throw new CliException(CliException.FAILED, log + ": no such file");
+        } catch (java.util.zip.ZipException | java.io.EOFException e) {
+            throw new CliException(CliException.DATA, log + ": corrupt or truncated compressed log: " + e.getMessage());
         } catch (IOException e) {
             throw new CliException(CliException.FAILED, log + ": cannot read: " + e.getMessage(), e);
         }

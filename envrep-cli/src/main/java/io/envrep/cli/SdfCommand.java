@@ -49,8 +49,8 @@ final class SdfCommand implements Callable<Integer> {
             description = "worker threads for the Euclidean kernel (default 1); the result does not depend on it")
     private int threads;
 
-    @Option(names = "--verbose", description = "print stack traces with errors")
-    private boolean verbose;
+    @Mixin
+    private Verbosity verbosity;
 
     @Override
     public Integer call() {
@@ -58,6 +58,10 @@ final class SdfCommand implements Callable<Integer> {
         if (!ext.equals("npy") && !ext.equals("csv") && !ext.equals("png")) {
             throw new CliException(CliException.USAGE, out + ": a signed distance field is written as .npy, .csv or "
                     + ".png, not ." + ext);
+        }
+        if (convention == SdfConvention.BOUNDARY && metric != DemoCommand.Metric.euclidean) {
+            throw new CliException(CliException.USAGE, "--convention boundary: needs --metric euclidean, got "
+                    + metric);
         }
         MapFiles.Loaded loaded = MapFiles.read(map, input);
         SignedDistanceField sdf = Threads.run(threads, pool -> SignedDistanceField.compute(loaded.grid(),

@@ -10,7 +10,6 @@ import com.fasterxml.jackson.databind.ObjectMapper;
 import io.envrep.core.costmap.CostGrid;
 import io.envrep.core.costmap.InflationLayer;
 import io.envrep.core.grid.OccupancyGrid;
-import io.envrep.core.grid.Pose2D;
 import io.envrep.core.inflation.DiscInflation;
 import io.envrep.core.io.Npy;
 import io.envrep.core.io.ReadLimits;
@@ -134,7 +133,13 @@ class MapCommandsTest {
                 "--robot-radius", "0.22", "--out", dir.resolve("c.png").toString()).code());
         assertEquals(0, run("costmap", TEN.toString(), "--inflation-radius", "3", "--cost-scaling", "1",
                 "--footprint", "1,1;-1,1;-1,-1;1,-1", "--out", dir.resolve("c.yaml").toString()).code());
-        assertEquals(OccupancyGrid.class, RosMap.read(dir.resolve("c.yaml")).grid().getClass());
+        // .yaml holds nav2's published OccupancyGrid values of the costs (raw mode)
+        double inscribed = new io.envrep.core.costmap.Footprint(List.of(new io.envrep.core.grid.WorldPoint(1, 1),
+            new io.envrep.core.grid.WorldPoint(-1, 1), new io.envrep.core.grid.WorldPoint(-1, -1),
+            new io.envrep.core.grid.WorldPoint(1, -1))).padded(0.01).inscribedRadius();
+        CostGrid square = InflationLayer.inflate(CostGrid.fromOccupancy(RosMap.read(TEN).grid(), false),
+                new InflationLayer.Options(3, 1, inscribed, false, false));
+        assertEquals(square.toOccupancyValues(), RosMap.read(dir.resolve("c.yaml")).values());
     }
 
     @ParameterizedTest
@@ -176,7 +181,10 @@ class MapCommandsTest {
             case "convert" -> List.of("convert", in, dir.resolve("TenByTen.pgm").toString().replace(".pgm", ".yaml"));
             default -> List.of(command, in);
         };
-        long before = Files.list(dir).count();
+        long before;
+        try (Stream<Path> files = Files.list(dir)) {
+            before = files.count();
+        }
         DemoCommandTest.Result r = run(args.toArray(new String[0]));
         assertEquals(code, r.code(), r.err());
         assertEquals(1, r.err().lines().count(), r.err());
@@ -188,13 +196,42 @@ class MapCommandsTest {
     }
 
     @Test
+    void scaleMode_roundTripsEveryValue() throws IOException {
+        byte[] v = new byte[101];
+        for (int i = 0; i <= 100; i++) {
+            v[i] = (byte) i;
+        }
+        Path json = dir.resolve("v.json");
+        try (java.io.OutputStream o = Files.newOutputStream(json)) {
+            OccupancyGridJson.write(io.envrep.core.grid.OccupancyValues.of(io.envrep.core.grid.GridGeometry.of(1, 101,
+                    0.05), v), o);
+        }
+        assertEquals(0, run("convert", json.toString(), dir.resolve("s.yaml").toString(), "--mode", "scale").code());
+        assertArrayEquals(v, RosMap.read(dir.resolve("s.yaml")).values().copyValues());
+    }
+
+    @Test
+    void badOptions_areUsageErrors() throws IOException {
+        assertEquals(2, run("info", TEN.toString(), "--max-cells", "0").code());
+        assertEquals(2, run("sdf", TEN.toString(), "--out", dir.resolve("x.npy").toString(), "--convention", "boundary",
+                "--metric", "manhattan").code());
+        assertEquals(3, run("info", TEN.toString(), "--max-cells", "50").code());
+        Files.writeString(dir.resolve("tilted.json"), "{\"info\": {\"resolution\": 1, \"width\": 1, \"height\": 1, "
+                + "\"origin\": {\"orientation\": {\"x\": 0.7, \"y\": 0, \"z\": 0, \"w\": 0.7}}}, \"data\": [0]}");
+        DemoCommandTest.Result r = run("info", dir.resolve("tilted.json").toString());
+        assertEquals(3, r.code());
+        assertTrue(r.err().contains("unit quaternion about z"), r.err());
+    }
+
+    @Test
     void csvInput_withoutResolution_isUsageError() throws IOException {
         Path csv = dir.resolve("m.csv");
         Files.writeString(csv, "0,1\n");
         DemoCommandTest.Result r = run("info", csv.toString());
         assertEquals(2, r.code());
         assertTrue(r.err().contains("--resolution is required"), r.err());
-        assertEquals(0, run("info", csv.toString(), "--resolution", "0.05", "--origin", "1,2,0").code());
-        assertEquals(Pose2D.ORIGIN, Pose2D.ORIGIN);
+        DemoCommandTest.Result ok = run("info", csv.toString(), "--resolution", "0.05", "--origin", "1,2,0", "--json");
+        assertEquals(0, ok.code(), ok.err());
+        assertEquals(1.0, new ObjectMapper().readTree(ok.out()).get("origin").get("x").asDouble());
     }
 }

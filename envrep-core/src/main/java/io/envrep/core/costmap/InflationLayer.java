@@ -125,14 +125,17 @@ public final class InflationLayer {
         Objects.requireNonNull(master, "master");
         Objects.requireNonNull(options, "options");
         GridGeometry g = master.geometry();
+        DistanceKernels.requireEuclideanFits(g.rows(), g.cols());
         double res = g.resolution();
         long cellRadius = cellRadius(options.inflationRadiusMeters(), res);
         long maxSquared = Math.min(cellRadius * cellRadius, (long) (g.rows() - 1) * (g.rows() - 1)
                 + (long) (g.cols() - 1) * (g.cols() - 1));
-        // cost by exact squared distance, for every squared distance that can occur within the radius
-        int[] costBySquared = new int[(int) maxSquared + 1];
-        for (int d2 = 0; d2 <= maxSquared; d2++) {
-            costBySquared[d2] = computeCost(Math.sqrt(d2), res, options);
+        // cost by exact squared distance; a radius beyond 2048 cells computes costs per cell instead of a table
+        int[] costBySquared = maxSquared <= (1 << 22) ? new int[(int) maxSquared + 1] : null;
+        if (costBySquared != null) {
+            for (int d2 = 0; d2 <= maxSquared; d2++) {
+                costBySquared[d2] = computeCost(Math.sqrt(d2), res, options);
+            }
         }
         boolean[] sources = new boolean[256];
         sources[CostGrid.LETHAL] = true;
@@ -145,7 +148,8 @@ public final class InflationLayer {
         for (int i = 0; i < out.length; i++) {
             int old = costs[i] & 0xFF;
             int d2 = squared[i];
-            int cost = d2 <= maxSquared ? costBySquared[d2] : 0;
+            int cost = d2 > maxSquared ? 0 : costBySquared != null ? costBySquared[d2]
+                    : computeCost(Math.sqrt(d2), res, options);
             int merged;
             if (old == CostGrid.NO_INFORMATION) {
                 merged = (options.inflateUnknown() ? cost > 0 : cost >= CostGrid.INSCRIBED) ? cost : old;

@@ -86,12 +86,13 @@ public final class DiscInflation {
      * Inflates a grid directly, without a signed distance field when the disc is small. The result is identical
      * to {@code inflate(grid, SignedDistanceField.compute(grid, Options.of(EUCLIDEAN) with unknownCells), options)}.
      *
-     * <p>DESIGN NOTE: for discs up to {@link DilationKernel#MAX_HALF_WIDTH} cells in half-width this runs the
+     * <p>DESIGN NOTE: for discs with at most {@link DilationKernel#MAX_DISTINCT_WIDTHS} distinct row half-widths
+     * (radius up to about 60 cells; at most 8 bytes of scratch per cell) this runs the
      * bit-packed dilation kernel (64 cells per word: each row dilated horizontally per distinct half-width by
      * shift-or doubling, then OR-ed over the disc's rows), with no square roots. A first version that compared a
      * per-row byte distance against the half-width for every row offset ran 12-14x slower than OpenCV's
      * {@code cv2.dilate}; the measured comparison of this one is in {@code docs/benchmarks.md}. Larger discs go
-     * through the exact EDT.
+     * through the exact EDT (8 bytes per cell).
      *
      * @param grid         the grid; not modified
      * @param options      radius, rule and margin
@@ -108,8 +109,7 @@ public final class DiscInflation {
         }
         boolean closed = options.rule() == CollisionRule.CLOSED;
         int[] halfWidths = DilationKernel.halfWidths(radiusCells * radiusCells, closed);
-        if (halfWidths.length > DilationKernel.MAX_HALF_WIDTH + 1 || (halfWidths.length > 0
-                && halfWidths[0] > DilationKernel.MAX_HALF_WIDTH)) {
+        if (!DilationKernel.suits(halfWidths)) {
             SignedDistanceField sdf = SignedDistanceField.compute(grid,
                     DistanceTransform.Options.DEFAULT.withUnknownCells(unknownCells));
             return inflate(grid, sdf, options);

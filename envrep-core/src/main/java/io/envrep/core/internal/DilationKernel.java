@@ -19,6 +19,8 @@ public final class DilationKernel {
 
     /** The largest half-width in cells this kernel accepts (larger discs go through the EDT). */
     public static final int MAX_HALF_WIDTH = 254;
+    /** The most distinct half-widths (one bit-plane each: at most 8 bytes of scratch per cell). */
+    public static final int MAX_DISTINCT_WIDTHS = 64;
 
     private static final VarHandle LONGS = MethodHandles.byteArrayViewVarHandle(long[].class,
             ByteOrder.LITTLE_ENDIAN);
@@ -66,6 +68,20 @@ public final class DilationKernel {
             w[n++] = dx;
         }
         return java.util.Arrays.copyOf(w, n);
+    }
+
+    /**
+     * Whether this kernel takes a disc: half-widths within {@link #MAX_HALF_WIDTH} and at most
+     * {@link #MAX_DISTINCT_WIDTHS} distinct ones.
+     *
+     * @param halfWidths w(0..R) from {@link #halfWidths}
+     * @return true if {@link #dilate} may be called with them
+     */
+    public static boolean suits(int[] halfWidths) {
+        if (halfWidths.length > MAX_HALF_WIDTH + 1 || (halfWidths.length > 0 && halfWidths[0] > MAX_HALF_WIDTH)) {
+            return false;
+        }
+        return java.util.Arrays.stream(halfWidths).distinct().count() <= MAX_DISTINCT_WIDTHS;
     }
 
     private static boolean admissible(double d2, double threshold, boolean closed) {

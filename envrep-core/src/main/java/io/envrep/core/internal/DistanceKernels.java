@@ -198,7 +198,6 @@ public final class DistanceKernels {
         verticalDistances(codes, rows, cols, seed, out, c0, c1, rows);
     }
 
-    /** As above with "no seed in this column" written as {@code none} ({@code >= rows}, far below overflow). */
     /** As above, with "no seed in this column" written as {@code none} ({@code >= rows}, far below overflow). */
     private static void verticalDistances(byte[] codes, int rows, int cols, boolean[] seed, int[] out, int c0,
             int c1, int none) {

@@ -42,8 +42,12 @@ public final class GridAccess {
      * Registers the factory (called once by the grid package).
      *
      * @param f the factory
+     * @throws IllegalStateException on a second registration
      */
-    public static void register(Factory f) {
+    public static synchronized void register(Factory f) {
+        if (factory != null) {
+            throw new IllegalStateException("the grid factory is registered once, by the grid classes");
+        }
         factory = f;
     }
 

@@ -262,7 +262,8 @@ public final class Npy {
                         + (i % a.cols()) + ") is " + c + "; expected 0 (free), 1 (occupied) or 255 (unknown)");
             }
         }
-        return OccupancyGrid.ofCodes(g, a.bytes());
+        // validated above, and the array is ours
+        return io.envrep.core.internal.GridAccess.factory().grid(g, a.bytes());
     }
 
     private static int transposed(int i, int rows, int cols) {

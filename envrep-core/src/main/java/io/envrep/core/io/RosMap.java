@@ -14,7 +14,6 @@ import java.io.InputStream;
 import java.io.OutputStream;
 import java.io.Writer;
 import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.Iterator;
 import java.util.List;
@@ -243,8 +242,6 @@ public final class RosMap {
         Object doc;
         try (InputStream in = Files.newInputStream(yaml)) {
             doc = new Yaml(new SafeConstructor(new LoaderOptions())).load(in);
-        } catch (NoSuchFileException e) {
-            throw e;
         } catch (YAMLException e) {
             throw new MapFormatException(yaml + ": not valid YAML: " + e.getMessage().replace('\n', ' '));
         }
@@ -434,35 +431,42 @@ public final class RosMap {
         }
     }
 
-    /** Grey samples of a decoded image: the grey channel, or R + G + B (maxValue 765) for colour images. */
+    /**
+     * Grey samples of a decoded image: the grey channel of a plain grey image (8 or 16 bits), else R + G + B of the
+     * image's 8-bit sRGB colours (maxValue 765: p = (765 - (R + G + B)) / 765 is the mean-of-channels rule), with
+     * its alpha. Indexed, 1-bit and 16-bit colour images all go through the colour model.
+     */
     private static GreyImage toGrey(BufferedImage img) {
         int w = img.getWidth();
         int h = img.getHeight();
-        Raster raster = img.getRaster();
-        int bands = raster.getNumBands();
+        int type = img.getType();
+        if (type == BufferedImage.TYPE_BYTE_GRAY || type == BufferedImage.TYPE_USHORT_GRAY) {
+            Raster raster = img.getRaster();
+            char[] samples = new char[w * h];
+            int[] row = new int[w];
+            for (int y = 0; y < h; y++) {
+                raster.getSamples(0, y, w, 1, 0, row);
+                for (int x = 0; x < w; x++) {
+                    samples[y * w + x] = (char) row[x];
+                }
+            }
+            return new GreyImage(w, h, type == BufferedImage.TYPE_BYTE_GRAY ? 255 : 65535, samples, null, 0, null);
+        }
         boolean hasAlpha = img.getColorModel().hasAlpha();
-        int colourBands = hasAlpha ? bands - 1 : bands;
-        int bits = img.getColorModel().getComponentSize(0);
-        int maxValue = (1 << Math.min(16, bits)) - 1;
         char[] samples = new char[w * h];
         byte[] alpha = hasAlpha ? new byte[w * h] : null;
-        int[] pixel = new int[bands];
-        int alphaMax = hasAlpha ? (1 << img.getColorModel().getComponentSize(bands - 1)) - 1 : 255;
+        int[] argb = new int[w];
         for (int y = 0; y < h; y++) {
+            img.getRGB(0, y, w, 1, argb, 0, w);
             for (int x = 0; x < w; x++) {
-                raster.getPixel(x, y, pixel);
-                int i = y * w + x;
-                if (colourBands >= 3) {
-                    samples[i] = (char) (pixel[0] + pixel[1] + pixel[2]);
-                } else {
-                    samples[i] = (char) pixel[0];
-                }
+                int c = argb[x];
+                samples[y * w + x] = (char) (((c >> 16) & 0xFF) + ((c >> 8) & 0xFF) + (c & 0xFF));
                 if (alpha != null) {
-                    alpha[i] = (byte) (pixel[bands - 1] * 255 / alphaMax);
+                    alpha[y * w + x] = (byte) (c >>> 24);
                 }
             }
         }
-        return new GreyImage(w, h, colourBands >= 3 ? 3 * maxValue : maxValue, samples, null, 0, alpha);
+        return new GreyImage(w, h, 765, samples, null, 0, alpha);
     }
 
     private static byte[] toValues(GreyImage img, Metadata m, ThresholdRule rule) {

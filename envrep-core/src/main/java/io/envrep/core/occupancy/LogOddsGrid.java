@@ -47,7 +47,7 @@ public final class LogOddsGrid {
         this.miss = model.missLogOdds();
         this.min = model.minLogOdds();
         this.max = model.maxLogOdds();
-        this.logOdds = new float[geometry == null ? 0 : geometry.cellCount()];
+        this.logOdds = new float[geometry.cellCount()];
         Arrays.fill(logOdds, Float.NaN);
         this.marks = new byte[logOdds.length];
     }
@@ -72,11 +72,7 @@ public final class LogOddsGrid {
      * @throws IllegalArgumentException if the resolution is invalid
      */
     public static LogOddsGrid growing(double resolution, SensorModel model) {
-        GridGeometry.of(1, 1, resolution); // validates
-        LogOddsGrid g = new LogOddsGrid(null, model, true);
-        g.geometry = new GridGeometry(1, 1, resolution, Pose2D.ORIGIN);
-        g.logOdds = new float[] {Float.NaN};
-        g.marks = new byte[1];
+        LogOddsGrid g = new LogOddsGrid(GridGeometry.of(1, 1, resolution), model, true);
         g.empty = true;
         return g;
     }

@@ -267,7 +267,7 @@ public final class SignedDistanceField {
      * A guaranteed lower bound on the distance in metres from a world point to the obstacle cells, by the seed's
      * 1-Lipschitz proposition: {@code sdf(c) - |p - c|} for the cell c containing p. For the CENTER convention the
      * obstacles are the obstacle cell centres; for BOUNDARY, the obstacle cell squares. The bound is at most
-     * {@code √2/2 · resolution} below the true distance (half a cell diagonal).
+     * {@code 2 |p - c| <= √2 · resolution} below the true distance (one cell diagonal).
      *
      * @param point a world point
      * @return the bound, {@code -Infinity} outside the grid (unknown space is not safe), a negative value in an
@@ -309,7 +309,7 @@ public final class SignedDistanceField {
     /**
      * A lower bound on the clearance (metres) along a polyline: the minimum of {@link #clearanceLowerBoundAt} at
      * points spaced at most half a cell apart, minus a quarter cell (the most the bound can drop between two
-     * samples). Within about one cell of the true minimum clearance.
+     * samples). So it is never above the true minimum clearance and at most {@code (√2 + 1/4) · resolution} below.
      *
      * @param polyline at least one world point
      * @return the bound, {@code -Infinity} if any part leaves the grid
@@ -338,8 +338,9 @@ public final class SignedDistanceField {
      * Whether a disc of a radius swept along a polyline is certainly clear, by sphere tracing: at a point p with
      * lower bound L(p) >= r every point within {@code L(p) - r} of p is clear too (1-Lipschitz), so the trace jumps
      * that far. Where the jump would be shorter than a thousandth of a cell the path is reported blocked. So the
-     * check is conservative: it never calls a path that collides free; a path that grazes the radius within about
-     * {@code 0.001 * resolution} may be called blocked.
+     * check is conservative: it never calls a path that collides free; a path whose clearance bound comes within
+     * {@code 0.001 * resolution} of the radius is called blocked, and since the bound is up to {@code √2 ·
+     * resolution} below the true clearance, so may be a path that clears the radius by less than about a cell.
      *
      * @param polyline     at least one world point
      * @param radiusMeters the robot radius in metres, finite and {@code >= 0}

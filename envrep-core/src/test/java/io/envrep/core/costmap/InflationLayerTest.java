@@ -115,6 +115,23 @@ class InflationLayerTest {
         assertEquals(255, out.cost(8, 8));
     }
 
+    /** T9 testInflationOrderCorrectness: obstacles (4, 4) and (5, 5); every cell near each gets at least its cost. */
+    @Test
+    void t9_twoObstacles_everyCellGetsAtLeastItsCostFromEach() {
+        CostGrid out = InflationLayer.inflate(master(10, new int[] {4, 4}, new int[] {5, 5}), options(4.1, 2.1));
+        InflationLayer.Options o = options(4.1, 2.1);
+        for (int[] obstacle : new int[][] {{4, 4}, {5, 5}}) {
+            for (int y = 0; y < 10; y++) {
+                for (int x = 0; x < 10; x++) {
+                    double d = Math.hypot(x - obstacle[0], y - obstacle[1]);
+                    if (d <= 5) {
+                        assertTrue(out.cost(y, x) >= InflationLayer.computeCost(d, 1.0, o), "(x=" + x + ", y=" + y + ")");
+                    }
+                }
+            }
+        }
+    }
+
     @Test
     void unknownCells_keep255UnlessInscribedByDefault() {
         byte[] c = new byte[25];

@@ -44,6 +44,15 @@ class ParallelTransformTest {
                     assertEquals(SignedDistanceField.compute(grid, sequential),
                             SignedDistanceField.compute(grid, parallel));
                 }
+                DistanceTransform.Options pooled = DistanceTransform.Options.DEFAULT.withParallelism(
+                        Parallelism.of(pool));
+                DistanceField f1 = DistanceTransform.of(DistanceTransform.Options.DEFAULT).applyWithFeatures(grid);
+                DistanceField f2 = DistanceTransform.of(pooled).applyWithFeatures(grid);
+                for (int r = 0; r < shape[0]; r += 7) {
+                    for (int c = 0; c < shape[1]; c += 7) {
+                        assertEquals(f1.nearestObstacle(r, c), f2.nearestObstacle(r, c));
+                    }
+                }
             }
         }
     }

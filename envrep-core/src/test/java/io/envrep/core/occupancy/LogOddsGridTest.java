@@ -24,7 +24,8 @@ class LogOddsGridTest {
      * ratios (before clamping), and both equal Bayes' rule applied k times to the probability.
      */
     @Property(tries = 300, seed = "20261213")
-    void sequentialUpdates_equalOneSummedUpdate(@ForAll @Size(min = 1, max = 12) List<@DoubleRange(min = 0.2, max = 0.8) Double> likelihoods) {
+    void sequentialUpdates_equalOneSummedUpdate(@ForAll @Size(min = 1, max = 6) List<@DoubleRange(min = 0.2, max = 0.8) Double> likelihoods) {
+        // at most 6 x logit(0.8) = 8.3 < logit(1 - 1e-4) = 9.2: no partial sum reaches the clamps
         LogOddsGrid sequential = LogOddsGrid.of(GridGeometry.of(1, 2, 1.0), WIDE);
         double sum = 0;
         double p = 0.5;

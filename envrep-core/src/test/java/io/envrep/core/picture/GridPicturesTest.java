@@ -48,6 +48,20 @@ class GridPicturesTest {
         SignedDistanceField sdf = SignedDistanceField.compute(GRID);
         BufferedImage img = GridPictures.signedDistance(sdf, 4);
         assertTrue(img.getWidth() > 80 + 40, "map plus colour bar");
+        // the zero level: cell (0, 0) is the obstacle; its right edge (x = 10 + 4 - 1) on the bottom row is black
+        int bottom = 10 + 9 * 4;
+        assertEquals(0x000000, img.getRGB(10 + 3, bottom + 1) & 0xFFFFFF);
+        // the obstacle itself is red (negative), free space far from it blue (positive)
+        int inside = img.getRGB(10 + 1, bottom + 2) & 0xFFFFFF;
+        int far = img.getRGB(10 + 18 * 4 + 2, 10 + 2) & 0xFFFFFF;
+        assertTrue((inside >> 16 & 0xFF) > (inside & 0xFF), "red inside: " + Integer.toHexString(inside));
+        assertTrue((far & 0xFF) > (far >> 16 & 0xFF), "blue far away: " + Integer.toHexString(far));
+        // the colour bar: its top is the far-from-obstacle blue end, its bottom the deep-inside red end
+        int barX = 10 + 80 + 20 + 5;
+        int top = img.getRGB(barX, 10) & 0xFFFFFF;
+        int base = img.getRGB(barX, img.getHeight() - 11) & 0xFFFFFF;
+        assertEquals(0x053061, top);
+        assertEquals(0x67001F, base);
         ByteArrayOutputStream out = new ByteArrayOutputStream();
         GridPictures.writePng(img, out);
         BufferedImage back = ImageIO.read(new ByteArrayInputStream(out.toByteArray()));

@@ -86,7 +86,7 @@ class WorldQueriesTest {
     }
 
     @Test
-    void clearanceLowerBound_isBelowTrueClearanceAndWithinHalfDiagonal() {
+    void clearanceLowerBound_isBelowTrueClearanceAndWithinOneCellDiagonal() {
         Random random = new Random(7L);
         OccupancyGrid grid = randomMap(random, new Pose2D(0.5, 0.5, -0.3));
         SignedDistanceField sdf = SignedDistanceField.compute(grid);
