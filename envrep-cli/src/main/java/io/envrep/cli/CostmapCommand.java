@@ -9,7 +9,6 @@ import io.envrep.core.grid.WorldPoint;
 import io.envrep.core.io.Npy;
 import io.envrep.core.io.RosMap;
 import io.envrep.core.picture.GridPictures;
-import java.io.BufferedWriter;
 import java.io.OutputStreamWriter;
 import java.io.PrintWriter;
 import java.nio.charset.StandardCharsets;
@@ -114,7 +113,8 @@ final class CostmapCommand implements Callable<Integer> {
                 outputs.add(out, o -> Npy.writeBytes(costs.costsView(), g.rows(), g.cols(), Npy.DType.UINT8, o));
                 break;
             case "csv":
-                outputs.add(out, o -> writeCsv(costs, o));
+                outputs.add(out, o -> io.envrep.core.io.SeedCsv.writeUnsigned(costs.costsView(), g.rows(), g.cols(),
+                        new OutputStreamWriter(o, StandardCharsets.US_ASCII)));
                 break;
             case "png":
                 outputs.add(out, o -> GridPictures.writePng(GridPictures.costs(costs,
@@ -181,21 +181,5 @@ final class CostmapCommand implements Callable<Integer> {
             }
         }
         return v;
-    }
-
-    private static void writeCsv(CostGrid costs, java.io.OutputStream o) throws java.io.IOException {
-        BufferedWriter w = new BufferedWriter(new OutputStreamWriter(o, StandardCharsets.US_ASCII), 1 << 16);
-        GridGeometry g = costs.geometry();
-        byte[] c = costs.costsView();
-        for (int r = 0; r < g.rows(); r++) {
-            for (int col = 0; col < g.cols(); col++) {
-                if (col > 0) {
-                    w.write(',');
-                }
-                w.write(Integer.toString(c[r * g.cols() + col] & 0xFF));
-            }
-            w.write('\n');
-        }
-        w.flush();
     }
 }

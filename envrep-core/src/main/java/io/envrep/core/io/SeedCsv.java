@@ -59,6 +59,35 @@ public final class SeedCsv {
     }
 
     /**
+     * Writes unsigned byte values (for example nav2 costs 0..255) as integers, in the same layout.
+     *
+     * @param values row-major unsigned bytes; not modified
+     * @param rows   number of rows
+     * @param cols   number of columns
+     * @param out    the destination; written, not closed
+     * @throws IOException              if writing fails
+     * @throws IllegalArgumentException if {@code values.length != rows * cols}
+     */
+    public static void writeUnsigned(byte[] values, int rows, int cols, Writer out) throws IOException {
+        Objects.requireNonNull(values, "values");
+        if ((long) rows * cols != values.length) {
+            throw new IllegalArgumentException("values must have rows * cols = " + ((long) rows * cols)
+                    + " entries, got " + values.length);
+        }
+        BufferedWriter w = new BufferedWriter(Objects.requireNonNull(out, "out"), 1 << 16);
+        for (int r = 0; r < rows; r++) {
+            for (int c = 0; c < cols; c++) {
+                if (c > 0) {
+                    w.write(',');
+                }
+                w.write(Integer.toString(values[r * cols + c] & 0xFF));
+            }
+            w.write('\n');
+        }
+        w.flush();
+    }
+
+    /**
      * Writes a signed distance field in metres with {@code %.6f}.
      *
      * @param sdf the field; not modified
