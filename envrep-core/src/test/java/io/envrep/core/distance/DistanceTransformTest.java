@@ -125,6 +125,33 @@ class DistanceTransformTest {
         }
     }
 
+    /**
+     * scipy's bf05 / edt03: {@code distance_transform_edt(D, sampling=[2, 2])} squares to 4x the cell values. Square
+     * cells of 2 m are that sampling; scipy's anisotropic sampling (for example [2, 1], bf06) has no counterpart in
+     * envrep's square-cell grids.
+     */
+    @Test
+    void euclidean_scipyMatrixDWithSampling2_matchesScipyInMetres() {
+        int[][] rows = {{0, 0, 0, 1, 1, 1, 0, 0, 0}, {0, 0, 1, 1, 1, 1, 1, 0, 0}, {0, 0, 1, 1, 1, 1, 1, 0, 0},
+            {0, 0, 1, 1, 1, 1, 1, 0, 0}, {0, 0, 0, 1, 1, 1, 0, 0, 0}};
+        int[][] bf05 = {{0, 0, 0, 4, 4, 4, 0, 0, 0}, {0, 0, 4, 8, 16, 8, 4, 0, 0}, {0, 0, 4, 16, 32, 16, 4, 0, 0},
+            {0, 0, 4, 8, 16, 8, 4, 0, 0}, {0, 0, 0, 4, 4, 4, 0, 0, 0}};
+        OccupancyGrid.Builder b = OccupancyGrid.builder(GridGeometry.of(9, 9, 2.0));
+        for (int r = 0; r < 9; r++) {
+            for (int c = 0; c < 9; c++) {
+                boolean inside = r >= 2 && r <= 6 && rows[r - 2][c] == 1;
+                b.set(r, c, inside ? CellState.FREE : CellState.OCCUPIED);
+            }
+        }
+        DistanceField f = DistanceTransform.compute(b.build());
+        for (int r = 2; r <= 6; r++) {
+            for (int c = 0; c < 9; c++) {
+                double m = f.distanceMeters(r, c);
+                assertEquals(bf05[r - 2][c], m * m, 1e-9, "(" + r + ", " + c + ")");
+            }
+        }
+    }
+
     /** The seed exercise's 5 x 7 toy grid: one obstacle at (2, 3); Manhattan distance in grid steps. */
     @Test
     void manhattan_seedExerciseToyGrid_givesGridSteps() {
