@@ -75,12 +75,12 @@ final class OccupancyGridJson {
         try (JsonParser p = FACTORY.createParser(in)) {
             expect(p, p.nextToken() == JsonToken.START_OBJECT, source, "a JSON object");
             while (p.nextToken() == JsonToken.FIELD_NAME) {
-                String field = p.getCurrentName();
+                String field = p.currentName();
                 p.nextToken();
                 if ("info".equals(field)) {
                     expect(p, p.currentToken() == JsonToken.START_OBJECT, source, "'info' to be an object");
                     while (p.nextToken() == JsonToken.FIELD_NAME) {
-                        String key = p.getCurrentName();
+                        String key = p.currentName();
                         p.nextToken();
                         switch (key) {
                             case "resolution":
@@ -155,14 +155,14 @@ final class OccupancyGridJson {
             throws IOException {
         expect(p, p.currentToken() == JsonToken.START_OBJECT, source, "'info.origin' to be an object");
         while (p.nextToken() == JsonToken.FIELD_NAME) {
-            String part = p.getCurrentName();
+            String part = p.currentName();
             p.nextToken();
             if (!"position".equals(part) && !"orientation".equals(part)) {
                 p.skipChildren();
                 continue;
             }
             while (p.nextToken() == JsonToken.FIELD_NAME) {
-                String axis = p.getCurrentName();
+                String axis = p.currentName();
                 p.nextToken();
                 double v = number(p, source, "info.origin." + part + "." + axis);
                 int i = "x".equals(axis) ? 0 : "y".equals(axis) ? 1 : "z".equals(axis) ? 2 : "w".equals(axis) ? 3 : -1;
