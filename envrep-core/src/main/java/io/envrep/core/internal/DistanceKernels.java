@@ -307,8 +307,9 @@ public final class DistanceKernels {
                 site[0] = u;
                 start[0] = 0;
             } else {
-                // DESIGN NOTE: the separator's integer division dominated the row pass; a double division is exact
-                // here: the quotient is >= start[k] >= 0 (the pop loop left s at least as low at start[k]) and only
+                // The separator as a double division (cheaper than a 64-bit integer one; no measurable change at
+                // 4096^2, see docs/benchmarks.md) is exact here: the quotient is >= start[k] >= 0 (the pop loop left
+                // s at least as low at start[k]) and only
                 // matters below n < 2^17, where its rounding error (< 2^-36) is smaller than the distance
                 // 1 / (2 (u - s)) from any non-integer quotient to the next integer, so truncation is the floor.
                 int s = site[k];

@@ -15,8 +15,9 @@ import java.util.Optional;
  * cell edge visits the cells above or right of it, and a segment through a corner steps diagonally when it moves
  * up-right or down-left (the corner point belongs to one cell only), and through the cell that owns the corner
  * when it moves up-left or down-right. Crossings are compared by cross-multiplication, so these ties are exact
- * whenever the products are (for example on dyadic coordinates). {@link Traversal#BRESENHAM} is the integer line
- * between the two end cells, as nav2's LineIterator and grid_map's LineIterator draw it.
+ * whenever the products are (for example on dyadic coordinates). {@link Traversal#BRESENHAM} is Bresenham's
+ * integer line between the two end cells, the algorithm nav2's and grid_map's line iterators use (where a line
+ * passes exactly between two cells, their choice of cell may differ from this one's).
  */
 public final class RayTracer {
 
@@ -24,7 +25,7 @@ public final class RayTracer {
     public enum Traversal {
         /** Every cell the segment passes through (Amanatides-Woo). */
         EXACT,
-        /** Bresenham's line between the end cells. */
+        /** Bresenham's line between the end cells (one cell per step of the longer axis). */
         BRESENHAM
     }
 
