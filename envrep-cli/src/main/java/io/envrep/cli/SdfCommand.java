@@ -20,7 +20,7 @@ import picocli.CommandLine.Parameters;
 /** {@code envrep sdf MAP --out FILE}: the signed distance field. */
 @Command(name = "sdf", mixinStandardHelpOptions = true,
         description = "Computes the signed distance field in metres (+ in free space, - inside obstacles) and writes "
-                + "it as .npy (float64), .csv (%.6f, the seed's format) or .png (a picture with a colour bar).")
+                + "it as .npy (float64), .csv (%%.6f, the seed's format) or .png (a picture with a colour bar).")
 final class SdfCommand implements Callable<Integer> {
 
     @Parameters(index = "0", paramLabel = "MAP", description = "the map (.yaml, .npy, .csv or .json)")

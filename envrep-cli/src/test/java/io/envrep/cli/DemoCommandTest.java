@@ -144,6 +144,18 @@ class DemoCommandTest {
         assertEquals(1, r.err().lines().count(), r.err());
     }
 
+    @ParameterizedTest
+    @org.junit.jupiter.params.provider.ValueSource(strings = {"demo", "info", "convert", "sdf", "inflate", "costmap",
+        "scans"})
+    void help_ofEveryCommand_rendersWithoutWarnings(String command) {
+        Result r = run(command, "--help");
+        assertEquals(0, r.code());
+        assertTrue(r.out().startsWith("Usage: envrep " + command), r.out());
+        assertEquals("", r.err());
+        // picocli formats descriptions with String.format: a literal % must come out as written (sdf's "%.6f")
+        assertTrue(!command.equals("sdf") || r.out().replaceAll("\\s+", " ").contains(".csv (%.6f"), r.out());
+    }
+
     @Test
     void version_printsVersion() {
         Result r = run("--version");

@@ -41,21 +41,12 @@ public final class SeedCsv {
      */
     public static void writeGrid(OccupancyGrid grid, Writer out) throws IOException {
         Objects.requireNonNull(grid, "grid");
-        BufferedWriter w = new BufferedWriter(Objects.requireNonNull(out, "out"), 1 << 16);
         GridGeometry g = grid.geometry();
         byte[] codes = grid.codesView();
-        for (int r = 0; r < g.rows(); r++) {
-            int offset = r * g.cols();
-            for (int c = 0; c < g.cols(); c++) {
-                if (c > 0) {
-                    w.write(',');
-                }
-                int code = codes[offset + c] & 0xFF;
-                w.write(code == CellState.UNKNOWN.code() ? "-1" : code == CellState.OCCUPIED.code() ? "1" : "0");
-            }
-            w.write('\n');
-        }
-        w.flush();
+        writeRows(g.rows(), g.cols(), out, i -> {
+            int code = codes[i] & 0xFF;
+            return code == CellState.UNKNOWN.code() ? "-1" : code == CellState.OCCUPIED.code() ? "1" : "0";
+        });
     }
 
     /**
@@ -74,17 +65,7 @@ public final class SeedCsv {
             throw new IllegalArgumentException("values must have rows * cols = " + ((long) rows * cols)
                     + " entries, got " + values.length);
         }
-        BufferedWriter w = new BufferedWriter(Objects.requireNonNull(out, "out"), 1 << 16);
-        for (int r = 0; r < rows; r++) {
-            for (int c = 0; c < cols; c++) {
-                if (c > 0) {
-                    w.write(',');
-                }
-                w.write(Integer.toString(values[r * cols + c] & 0xFF));
-            }
-            w.write('\n');
-        }
-        w.flush();
+        writeRows(rows, cols, out, i -> Integer.toString(values[i] & 0xFF));
     }
 
     /**
@@ -116,6 +97,16 @@ public final class SeedCsv {
             throw new IllegalArgumentException("values must have rows * cols = " + ((long) rows * cols)
                     + " entries, got " + values.length);
         }
+        writeRows(rows, cols, out, i -> formatFixed6(values[i]));
+    }
+
+    /** The text of the cell with a row-major index. */
+    private interface CellText {
+        String of(int index);
+    }
+
+    /** One line per row, cells separated by commas, each line ended by a newline (numpy.savetxt's layout). */
+    private static void writeRows(int rows, int cols, Writer out, CellText text) throws IOException {
         BufferedWriter w = new BufferedWriter(Objects.requireNonNull(out, "out"), 1 << 16);
         for (int r = 0; r < rows; r++) {
             int offset = r * cols;
@@ -123,7 +114,7 @@ public final class SeedCsv {
                 if (c > 0) {
                     w.write(',');
                 }
-                w.write(formatFixed6(values[offset + c]));
+                w.write(text.of(offset + c));
             }
             w.write('\n');
         }
