@@ -87,30 +87,22 @@ public final class RayTracer {
         }
         int steps = Math.abs(ex - cx) + Math.abs(ey - cy);
         // distances from the start to the next x and y boundaries (moving up: the next integer; moving down: the
-        // current cell's own edge); each grows by one cell per step along its axis
-        double nx = sx > 0 ? cx + 1 - x0 : x0 - cx;
-        double ny = sy > 0 ? cy + 1 - y0 : y0 - cy;
+        // current cell's own edge); each grows by one cell per step along its axis. An axis with no steps left
+        // gets an infinite distance, so the comparison below never picks it and needs no special case.
+        double nx = cx == ex ? Double.POSITIVE_INFINITY : sx > 0 ? cx + 1 - x0 : x0 - cx;
+        double ny = cy == ey ? Double.POSITIVE_INFINITY : sy > 0 ? cy + 1 - y0 : y0 - cy;
         for (int i = 0; i < steps && (cx != ex || cy != ey); i++) {
-            boolean stepX;
-            boolean stepY;
-            if (cx == ex) {
-                stepX = false;
-                stepY = true;
-            } else if (cy == ey) {
-                stepX = true;
-                stepY = false;
-            } else {
-                double c = nx * ady - ny * adx;
-                stepX = c < 0 || (c == 0 && (sx == sy || sx > 0));
-                stepY = c > 0 || (c == 0 && (sx == sy || sy > 0));
-            }
+            // compare the crossing times nx / adx and ny / ady without dividing (an infinite side never wins)
+            double c = nx == Double.POSITIVE_INFINITY ? 1 : ny == Double.POSITIVE_INFINITY ? -1 : nx * ady - ny * adx;
+            boolean stepX = c < 0 || (c == 0 && (sx == sy || sx > 0));
+            boolean stepY = c > 0 || (c == 0 && (sx == sy || sy > 0));
             if (stepX) {
                 cx += sx;
-                nx += 1;
+                nx = cx == ex ? Double.POSITIVE_INFINITY : nx + 1;
             }
             if (stepY) {
                 cy += sy;
-                ny += 1;
+                ny = cy == ey ? Double.POSITIVE_INFINITY : ny + 1;
             }
             if (!visitor.visit(cy, cx)) {
                 return;
