@@ -114,13 +114,14 @@ public class DistanceBenchmark {
     }
 
     /**
-     * The Manhattan (L1) brushfire, as {@code cv2.distanceTransform(DIST_L1)} (always sequential).
+     * The Manhattan (L1) brushfire, as {@code cv2.distanceTransform(DIST_L1)}, on the pool when {@code threads > 1}.
      *
      * @return the field
      */
     @Benchmark
     public DistanceField brushfireL1() {
-        return DistanceTransform.of(DistanceTransform.Options.of(DistanceMetric.MANHATTAN)).apply(grid);
+        return DistanceTransform.of(DistanceTransform.Options.of(DistanceMetric.MANHATTAN)
+                .withParallelism(euclidean.parallelism())).apply(grid);
     }
 
     /**

@@ -12,8 +12,8 @@ import java.util.Map;
 
 /**
  * Writes a set of output files all or nothing: each is written to a temporary file in its target folder, and only
- * when every one is complete are they renamed into place. On any failure the temporary files are deleted and no
- * target is touched.
+ * when every one is complete are they renamed into place (existing targets are moved aside first and restored if a
+ * rename fails). On any failure the temporary files are deleted and the targets are left as they were.
  */
 final class AtomicOutputs {
 
@@ -61,13 +61,7 @@ final class AtomicOutputs {
                     e.getValue().writeTo(out);
                 }
             }
-            List<Path> written = new ArrayList<>();
-            for (Map.Entry<Path, Path> e : temps.entrySet()) {
-                Files.move(e.getValue(), e.getKey(), StandardCopyOption.REPLACE_EXISTING,
-                        StandardCopyOption.ATOMIC_MOVE);
-                written.add(e.getKey());
-            }
-            return written;
+            return renameAll(temps);
         } catch (IOException ex) {
             deleteTemps(temps);
             throw new CliException(CliException.FAILED, "cannot write output: " + ex, ex);
@@ -76,6 +70,41 @@ final class AtomicOutputs {
             deleteTemps(temps);
             throw ex;
         }
+    }
+
+    /**
+     * Renames every temporary file onto its target. Targets that existed are first moved aside; if any rename fails,
+     * the new files are removed and the old ones put back, so the targets end as they began.
+     */
+    private static List<Path> renameAll(Map<Path, Path> temps) throws IOException {
+        Map<Path, Path> backups = new LinkedHashMap<>();
+        List<Path> written = new ArrayList<>();
+        try {
+            for (Path target : temps.keySet()) {
+                if (Files.exists(target)) {
+                    Path backup = Files.createTempFile(target.toAbsolutePath().getParent(), "." + target.getFileName(),
+                            ".old");
+                    Files.move(target, backup, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+                    backups.put(target, backup);
+                }
+            }
+            for (Map.Entry<Path, Path> e : temps.entrySet()) {
+                Files.move(e.getValue(), e.getKey(), StandardCopyOption.ATOMIC_MOVE);
+                written.add(e.getKey());
+            }
+        } catch (IOException ex) {
+            for (Path target : written) {
+                Files.deleteIfExists(target);
+            }
+            for (Map.Entry<Path, Path> b : backups.entrySet()) {
+                Files.move(b.getValue(), b.getKey(), StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+            }
+            throw ex;
+        }
+        for (Path backup : backups.values()) {
+            Files.deleteIfExists(backup);
+        }
+        return written;
     }
 
     private static void deleteTemps(Map<Path, Path> temps) {

@@ -60,7 +60,8 @@ final class MapFiles {
                 case "csv": {
                     double res = requireResolution(in, path);
                     try (Reader r = Files.newBufferedReader(path, StandardCharsets.US_ASCII)) {
-                        return new Loaded(OccupancyValues.of(SeedCsv.readGrid(r, path.toString(), res, in.origin)),
+                        return new Loaded(OccupancyValues.of(SeedCsv.readGrid(r, path.toString(), res, in.origin,
+                                in.limits())),
                                 List.of(path));
                     }
                 }

@@ -69,6 +69,18 @@ class DemoCommandTest {
     }
 
     @Test
+    void demo_twiceIntoOneFolder_replacesTheFilesAndLeavesNoTemporaries() throws IOException {
+        Path out = dir.resolve("again");
+        assertEquals(0, run("demo", "--out", out.toString()).code());
+        assertEquals(0, run("demo", "--metric", "manhattan", "--out", out.toString()).code());
+        assertArrayEquals(gunzip(GOLDEN.resolve("polygons-manhattan").resolve("inflated_occupancy_grid.csv.gz")),
+                Files.readAllBytes(out.resolve("inflated_occupancy_grid.csv")));
+        try (java.util.stream.Stream<Path> files = Files.list(out)) {
+            assertEquals(6, files.count(), "the six outputs and nothing else");
+        }
+    }
+
+    @Test
     void demo_default_printsTheSeedSummary() {
         Result r = run("demo", "--out", dir.resolve("d").toString());
         assertEquals(0, r.code(), r.err());

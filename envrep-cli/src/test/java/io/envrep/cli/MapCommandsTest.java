@@ -216,6 +216,10 @@ class MapCommandsTest {
         assertEquals(2, run("sdf", TEN.toString(), "--out", dir.resolve("x.npy").toString(), "--convention", "boundary",
                 "--metric", "manhattan").code());
         assertEquals(3, run("info", TEN.toString(), "--max-cells", "50").code());
+        Path csv = dir.resolve("big.csv");
+        Files.writeString(csv, "0,0,0\n0,0,0\n");
+        assertEquals(3, run("info", csv.toString(), "--resolution", "1", "--max-cells", "4").code());
+        assertEquals(0, run("info", csv.toString(), "--resolution", "1", "--max-cells", "6").code());
         Files.writeString(dir.resolve("tilted.json"), "{\"info\": {\"resolution\": 1, \"width\": 1, \"height\": 1, "
                 + "\"origin\": {\"orientation\": {\"x\": 0.7, \"y\": 0, \"z\": 0, \"w\": 0.7}}}, \"data\": [0]}");
         DemoCommandTest.Result r = run("info", dir.resolve("tilted.json").toString());

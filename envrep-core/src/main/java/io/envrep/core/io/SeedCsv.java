@@ -156,6 +156,24 @@ public final class SeedCsv {
      */
     public static OccupancyGrid readGrid(Reader in, String source, double resolution, Pose2D origin)
             throws IOException {
+        return readGrid(in, source, resolution, origin, new ReadLimits(GridGeometry.MAX_CELLS));
+    }
+
+    /**
+     * Reads a grid, refusing it as soon as it holds more cells than a limit (before the grid is allocated).
+     *
+     * @param in         the source; read, not closed
+     * @param source     the name of the source, for error messages (a file name)
+     * @param resolution metres per cell
+     * @param origin     world pose of the outer corner of cell (0, 0)
+     * @param limits     the largest grid accepted
+     * @return the grid, sized by the file
+     * @throws IOException              if reading fails
+     * @throws IllegalArgumentException if the text is malformed or too large (the message names the source and line)
+     */
+    public static OccupancyGrid readGrid(Reader in, String source, double resolution, Pose2D origin,
+            ReadLimits limits) throws IOException {
+        Objects.requireNonNull(limits, "limits");
         Objects.requireNonNull(origin, "origin");
         GridGeometry.of(1, 1, resolution); // validates the resolution before any reading
         BufferedReader reader = new BufferedReader(Objects.requireNonNull(in, "in"), 1 << 16);
@@ -178,9 +196,9 @@ public final class SeedCsv {
                         + " values, expected " + cols + " as on line 1");
             }
             cells += cols;
-            if (cells > GridGeometry.MAX_CELLS) {
-                throw new IllegalArgumentException(source + ": line " + lineNo + ": more than "
-                        + GridGeometry.MAX_CELLS + " cells");
+            if (cells > limits.maxCells()) {
+                throw new MapFormatException(source + ": line " + lineNo + ": more than " + limits.maxCells()
+                        + " cells, the limit");
             }
             byte[] row = new byte[cols];
             for (int c = 0; c < cols; c++) {
