@@ -11,4 +11,5 @@ module io.envrep.geometry {
     requires transitive org.locationtech.jts;
 
     exports io.envrep.geometry.raster;
+    exports io.envrep.geometry.segment;
 }

@@ -1,0 +1,180 @@
+package io.envrep.geometry.segment;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+import java.util.Optional;
+import org.locationtech.jts.algorithm.locate.IndexedPointInAreaLocator;
+import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.Envelope;
+import org.locationtech.jts.geom.Geometry;
+import org.locationtech.jts.geom.LineSegment;
+import org.locationtech.jts.geom.LineString;
+import org.locationtech.jts.geom.Location;
+import org.locationtech.jts.geom.Polygonal;
+import org.locationtech.jts.index.strtree.STRtree;
+
+/**
+ * An immutable geometric map (seed section 4): obstacle polygons and line segments, indexed for nearest-segment
+ * queries with a JTS {@link STRtree} of the segments (polygon edges included). Distance is to the nearest obstacle
+ * boundary or segment; the signed distance is negative inside a polygon. Queries are O(log n) on average; the map is
+ * safe to query from many threads once built.
+ */
+public final class GeometricMap {
+
+    private final List<LineSegment> segments;
+    private final STRtree index;
+    private final List<IndexedPointInAreaLocator> areas;
+
+    private GeometricMap(List<LineSegment> segments, List<Geometry> polygons) {
+        this.segments = List.copyOf(segments);
+        this.index = new STRtree();
+        for (LineSegment s : this.segments) {
+            index.insert(new Envelope(s.p0, s.p1), s);
+        }
+        index.build();
+        this.areas = new ArrayList<>();
+        for (Geometry p : polygons) {
+            areas.add(new IndexedPointInAreaLocator(p));
+        }
+    }
+
+    /**
+     * A map of the given obstacles: polygonal parts are areas (their edges are boundary segments), linear parts are
+     * segments.
+     *
+     * @param obstacles polygons, multipolygons, line strings or a collection of them
+     * @return the map
+     * @throws IllegalArgumentException if there is no segment at all, a coordinate is not finite, or a part is
+     *                                  a point
+     */
+    public static GeometricMap of(Geometry obstacles) {
+        Objects.requireNonNull(obstacles, "obstacles");
+        List<LineSegment> segments = new ArrayList<>();
+        List<Geometry> polygons = new ArrayList<>();
+        for (int i = 0; i < obstacles.getNumGeometries(); i++) {
+            Geometry part = obstacles.getGeometryN(i);
+            if (part.isEmpty()) {
+                continue;
+            }
+            if (part instanceof Polygonal) {
+                polygons.add(part);
+                Geometry boundary = part.getBoundary();
+                for (int k = 0; k < boundary.getNumGeometries(); k++) {
+                    addSegments((LineString) boundary.getGeometryN(k), segments);
+                }
+            } else if (part instanceof LineString) {
+                addSegments((LineString) part, segments);
+            } else {
+                throw new IllegalArgumentException("obstacles must be polygons or lines, got "
+                        + part.getGeometryType());
+            }
+        }
+        if (segments.isEmpty()) {
+            throw new IllegalArgumentException("obstacles must have at least one segment, got "
+                    + obstacles.getGeometryType() + (obstacles.isEmpty() ? " EMPTY" : ""));
+        }
+        return new GeometricMap(segments, polygons);
+    }
+
+    private static void addSegments(LineString line, List<LineSegment> out) {
+        Coordinate[] cs = line.getCoordinates();
+        for (int i = 0; i < cs.length; i++) {
+            if (!Double.isFinite(cs[i].x) || !Double.isFinite(cs[i].y)) {
+                throw new IllegalArgumentException("obstacle coordinates must be finite, got " + cs[i]);
+            }
+        }
+        for (int i = 0; i + 1 < cs.length; i++) {
+            out.add(new LineSegment(cs[i], cs[i + 1]));
+        }
+    }
+
+    /**
+     * The number of indexed segments.
+     *
+     * @return the count
+     */
+    public int segmentCount() {
+        return segments.size();
+    }
+
+    /**
+     * The nearest segment to a point.
+     *
+     * @param p a point (x, y in metres)
+     * @return the nearest segment (a copy)
+     */
+    public LineSegment nearestSegment(Coordinate p) {
+        Objects.requireNonNull(p, "p");
+        LineSegment probe = new LineSegment(p, p);
+        // the probe is a zero-length segment at p: segment-to-segment distance is symmetric, so it does not matter
+        // which of the two boundables is the probe
+        Object nearest = index.nearestNeighbour(new Envelope(p), probe,
+                (a, b) -> ((LineSegment) a.getItem()).distance((LineSegment) b.getItem()));
+        return new LineSegment((LineSegment) nearest);
+    }
+
+    /**
+     * The distance from a point to the nearest segment or polygon boundary.
+     *
+     * @param p a point
+     * @return metres, {@code >= 0}
+     */
+    public double distance(Coordinate p) {
+        LineSegment s = nearestSegment(p);
+        return SegmentDistances.distance(p, s.p0, s.p1);
+    }
+
+    /**
+     * The signed distance: {@link #distance} outside every polygon, its negation inside one (on a boundary, 0).
+     *
+     * @param p a point
+     * @return metres
+     */
+    public double signedDistance(Coordinate p) {
+        double d = distance(p);
+        return isInside(p) ? -d : d;
+    }
+
+    /**
+     * Whether a point is in the interior of an obstacle polygon.
+     *
+     * @param p a point
+     * @return true inside
+     */
+    public boolean isInside(Coordinate p) {
+        for (IndexedPointInAreaLocator a : areas) {
+            if (a.locate(p) == Location.INTERIOR) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /**
+     * Residuals for scan matching: the distance from each scan end point to the map, as {@link #distance}.
+     *
+     * @param points end points in the map frame; not modified
+     * @return one distance per point
+     */
+    public double[] residuals(List<Coordinate> points) {
+        Objects.requireNonNull(points, "points");
+        double[] r = new double[points.size()];
+        for (int i = 0; i < r.length; i++) {
+            r[i] = distance(points.get(i));
+        }
+        return r;
+    }
+
+    /**
+     * The nearest segment, if the map has any within a distance.
+     *
+     * @param p          a point
+     * @param maxDistance metres
+     * @return the segment, or empty when all are farther
+     */
+    public Optional<LineSegment> nearestSegmentWithin(Coordinate p, double maxDistance) {
+        LineSegment s = nearestSegment(p);
+        return SegmentDistances.distance(p, s.p0, s.p1) <= maxDistance ? Optional.of(s) : Optional.empty();
+    }
+}

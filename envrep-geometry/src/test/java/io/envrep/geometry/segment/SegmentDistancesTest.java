@@ -1,0 +1,116 @@
+package io.envrep.geometry.segment;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Random;
+import net.jqwik.api.ForAll;
+import net.jqwik.api.Property;
+import net.jqwik.api.constraints.DoubleRange;
+import org.junit.jupiter.api.Test;
+import org.locationtech.jts.algorithm.Distance;
+import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.Geometry;
+import org.locationtech.jts.geom.GeometryFactory;
+import org.locationtech.jts.geom.LineSegment;
+import org.locationtech.jts.geom.Polygon;
+
+class SegmentDistancesTest {
+
+    private static final GeometryFactory F = new GeometryFactory();
+
+    /** The seed's point-to-segment distance agrees with JTS Distance.pointToSegment. */
+    @Property(tries = 1000, seed = "20261213")
+    void distance_agreesWithJts(@ForAll @DoubleRange(min = -10, max = 10) double px,
+            @ForAll @DoubleRange(min = -10, max = 10) double py, @ForAll @DoubleRange(min = -10, max = 10) double ax,
+            @ForAll @DoubleRange(min = -10, max = 10) double ay, @ForAll @DoubleRange(min = -10, max = 10) double bx,
+            @ForAll @DoubleRange(min = -10, max = 10) double by) {
+        Coordinate p = new Coordinate(px, py);
+        Coordinate a = new Coordinate(ax, ay);
+        Coordinate b = new Coordinate(bx, by);
+        assertEquals(Distance.pointToSegment(p, a, b), SegmentDistances.distance(p, a, b), 1e-9);
+        double t = SegmentDistances.projection(p, a, b);
+        assertTrue(t >= 0 && t <= 1);
+        if (!a.equals2D(b)) {
+            // |signed line distance| never exceeds the segment distance
+            assertTrue(Math.abs(SegmentDistances.signedLineDistance(p, a, b))
+                    <= SegmentDistances.distance(p, a, b) + 1e-9);
+        }
+    }
+
+    @Test
+    void normal_pointsLeft_andSignedDistanceFollowsIt() {
+        Coordinate a = new Coordinate(0, 0);
+        Coordinate b = new Coordinate(2, 0);
+        double[] n = SegmentDistances.unitNormal(a, b);
+        assertEquals(0.0, n[0], 0);
+        assertEquals(1.0, n[1], 0);
+        assertEquals(3.0, SegmentDistances.signedLineDistance(new Coordinate(5, 3), a, b));
+        assertEquals(-1.5, SegmentDistances.signedLineDistance(new Coordinate(-4, -1.5), a, b));
+        assertEquals(1.0, SegmentDistances.projection(new Coordinate(5, 3), a, b));
+        assertEquals(Math.hypot(3, 3), SegmentDistances.distance(new Coordinate(5, 3), a, b), 1e-12);
+        assertEquals(new Coordinate(1, 0), SegmentDistances.closestPoint(new Coordinate(1, 7), a, b));
+    }
+
+    @Test
+    void degenerateSegment_isAPoint() {
+        Coordinate a = new Coordinate(1, 1);
+        assertEquals(0.0, SegmentDistances.projection(new Coordinate(4, 5), a, a));
+        assertEquals(5.0, SegmentDistances.distance(new Coordinate(4, 5), a, a));
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
+                () -> SegmentDistances.unitNormal(a, a));
+        assertTrue(e.getMessage().startsWith("a degenerate segment"), e.getMessage());
+    }
+
+    /** The indexed map answers like a brute force over every segment, and its sign like JTS containment. */
+    @Test
+    void geometricMap_onSeededRandomObstacles_equalsBruteForceAndJts() {
+        Random random = new Random(20261213L);
+        List<Geometry> parts = new ArrayList<>();
+        for (int k = 0; k < 15; k++) {
+            double cx = random.nextDouble() * 40;
+            double cy = random.nextDouble() * 40;
+            Polygon box = F.createPolygon(new Coordinate[] {new Coordinate(cx, cy), new Coordinate(cx + 2, cy),
+                new Coordinate(cx + 2, cy + 1), new Coordinate(cx, cy + 1), new Coordinate(cx, cy)});
+            parts.add(box);
+            parts.add(F.createLineString(new Coordinate[] {new Coordinate(cx + 5, cy), new Coordinate(cx + 7,
+                cy + 3), new Coordinate(cx + 9, cy + 1)}));
+        }
+        Geometry obstacles = F.buildGeometry(parts);
+        GeometricMap map = GeometricMap.of(obstacles);
+        assertEquals(15 * 4 + 15 * 2, map.segmentCount());
+        List<LineSegment> all = new ArrayList<>();
+        for (Geometry g : parts) {
+            Coordinate[] cs = (g instanceof Polygon ? ((Polygon) g).getExteriorRing() : g).getCoordinates();
+            for (int i = 0; i + 1 < cs.length; i++) {
+                all.add(new LineSegment(cs[i], cs[i + 1]));
+            }
+        }
+        List<Coordinate> points = new ArrayList<>();
+        for (int k = 0; k < 2000; k++) {
+            Coordinate p = new Coordinate(random.nextDouble() * 50 - 5, random.nextDouble() * 50 - 5);
+            points.add(p);
+            double best = Double.POSITIVE_INFINITY;
+            for (LineSegment s : all) {
+                best = Math.min(best, Distance.pointToSegment(p, s.p0, s.p1));
+            }
+            assertEquals(best, map.distance(p), 1e-9);
+            boolean inside = false;
+            for (Geometry g : parts) {
+                inside |= g instanceof Polygon && g.contains(F.createPoint(p));
+            }
+            assertEquals(inside ? -best : best, map.signedDistance(p), 1e-9);
+        }
+        double[] residuals = map.residuals(points);
+        assertEquals(map.distance(points.get(17)), residuals[17]);
+    }
+
+    @Test
+    void geometricMap_withoutSegments_isRefused() {
+        assertThrows(IllegalArgumentException.class, () -> GeometricMap.of(F.createPolygon()));
+        assertThrows(IllegalArgumentException.class, () -> GeometricMap.of(F.createPoint(new Coordinate(1, 1))));
+    }
+}
