@@ -9,7 +9,9 @@
 module io.envrep.geometry {
     requires transitive io.envrep.core;
     requires transitive org.locationtech.jts;
+    requires org.locationtech.jts.io;
 
     exports io.envrep.geometry.raster;
     exports io.envrep.geometry.segment;
+    exports io.envrep.geometry.io;
 }

@@ -1,0 +1,124 @@
+package io.envrep.cli;
+
+import io.envrep.core.grid.GridGeometry;
+import io.envrep.core.grid.OccupancyGrid;
+import io.envrep.core.grid.OccupancyValues;
+import io.envrep.core.grid.Pose2D;
+import io.envrep.core.io.RosMap;
+import io.envrep.geometry.io.GeometryFiles;
+import io.envrep.geometry.raster.PolygonRasterizer;
+import io.envrep.geometry.raster.RasterRule;
+import io.envrep.geometry.raster.CenterArithmetic;
+import java.io.IOException;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.concurrent.Callable;
+import org.locationtech.jts.geom.Envelope;
+import org.locationtech.jts.geom.Geometry;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.ParameterException;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/** {@code envrep rasterize GEOMETRY --resolution R --out MAP}: obstacle polygons to an occupancy grid. */
+@Command(name = "rasterize", mixinStandardHelpOptions = true,
+        description = "Rasterises obstacle polygons (.wkt or .geojson) into an occupancy map: with the center rule a "
+                + "cell is occupied iff its centre is inside a polygon (the seed's point_in_polygon). The grid covers "
+                + "--bounds, or the geometry's envelope rounded out to whole cells.")
+final class RasterizeCommand implements Callable<Integer> {
+
+    @Spec
+    private CommandSpec spec;
+
+    @Parameters(index = "0", paramLabel = "GEOMETRY", description = "obstacles, .wkt or .geojson")
+    private Path geometry;
+
+    @Option(names = "--resolution", required = true, paramLabel = "METRES", description = "metres per cell")
+    private double resolution;
+
+    @Option(names = "--bounds", paramLabel = "MINX,MINY,MAXX,MAXY",
+            description = "the map's extent in metres (default: the geometry's envelope)")
+    private String bounds;
+
+    @Option(names = "--rule", defaultValue = "CENTER", paramLabel = "RULE",
+            description = "which cells a polygon occupies: center (the cell centre is inside; default)")
+    private RasterRule rule;
+
+    @Option(names = "--repair", description = "repair invalid polygons (JTS GeometryFixer) instead of refusing them")
+    private boolean repair;
+
+    @Option(names = "--out", required = true, paramLabel = "MAP", description = "the map to write")
+    private Path out;
+
+    @Option(names = "--image-format", defaultValue = "PGM", paramLabel = "FORMAT",
+            description = "for .yaml output: pgm (default) or png")
+    private RosMap.ImageFormat imageFormat;
+
+    @Mixin
+    private Verbosity verbosity;
+
+    @Override
+    public Integer call() {
+        if (!(resolution > 0) || !Double.isFinite(resolution)) {
+            throw new ParameterException(spec.commandLine(), "--resolution: must be finite and > 0, got " + resolution);
+        }
+        double[] b = bounds == null ? null : parseBounds(bounds);
+        MapFiles.requireGridOutput(out);
+        Geometry g;
+        try {
+            g = GeometryFiles.read(geometry, repair);
+        } catch (NoSuchFileException e) {
+            throw new CliException(CliException.FAILED, geometry + ": no such file");
+        } catch (IOException e) {
+            throw new CliException(CliException.FAILED, geometry + ": cannot read: " + e.getMessage(), e);
+        }
+        Envelope env = g.getEnvelopeInternal();
+        if (b == null) {
+            b = new double[] {env.getMinX(), env.getMinY(), env.getMaxX(), env.getMaxY()};
+        } else if (!new Envelope(b[0], b[2], b[1], b[3]).contains(env)) {
+            throw new CliException(CliException.DATA, geometry + ": the geometry's envelope " + env
+                    + " is not inside --bounds " + bounds);
+        }
+        long cols = Math.max(1, (long) Math.ceil((b[2] - b[0]) / resolution));
+        long rows = Math.max(1, (long) Math.ceil((b[3] - b[1]) / resolution));
+        if (rows * cols > GridGeometry.MAX_CELLS) {
+            throw new CliException(CliException.DATA, geometry + ": " + rows + " x " + cols + " cells at "
+                    + resolution + " m is more than " + GridGeometry.MAX_CELLS + " cells");
+        }
+        GridGeometry frame = new GridGeometry((int) rows, (int) cols, resolution, Pose2D.ofPosition(b[0], b[1]));
+        OccupancyGrid grid = PolygonRasterizer.of(new PolygonRasterizer.Options(rule, CenterArithmetic.STANDARD))
+                .apply(g, frame);
+        AtomicOutputs outputs = new AtomicOutputs();
+        MapFiles.addGrid(outputs, out, OccupancyValues.of(grid), RosMap.Mode.TRINARY, imageFormat);
+        outputs.refuseOverwriting(List.of(geometry)).commit();
+        return 0;
+    }
+
+    private double[] parseBounds(String text) {
+        String[] p = text.split(",", -1);
+        double[] v = new double[4];
+        try {
+            if (p.length != 4) {
+                throw new NumberFormatException();
+            }
+            for (int i = 0; i < 4; i++) {
+                v[i] = Double.parseDouble(p[i].trim());
+                if (!Double.isFinite(v[i])) {
+                    throw new NumberFormatException();
+                }
+            }
+        } catch (NumberFormatException e) {
+            throw new ParameterException(spec.commandLine(), "--bounds: expected minx,miny,maxx,maxy as four finite "
+                    + "numbers, got '" + text + "'");
+        }
+        if (!(v[0] < v[2] && v[1] < v[3])) {
+            throw new ParameterException(spec.commandLine(), "--bounds: expected minx < maxx and miny < maxy, got '"
+                    + text + "'");
+        }
+        return v;
+    }
+}

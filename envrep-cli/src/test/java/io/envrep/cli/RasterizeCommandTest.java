@@ -1,0 +1,75 @@
+package io.envrep.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.envrep.core.grid.GridGeometry;
+import io.envrep.core.io.RosMap;
+import io.envrep.geometry.raster.PolygonRasterizer;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.locationtech.jts.io.ParseException;
+import org.locationtech.jts.io.WKTReader;
+
+class RasterizeCommandTest {
+
+    private static final String SEED = "MULTIPOLYGON (((2 2, 4.5 2, 4.5 3.5, 2 3.5, 2 2)), "
+            + "((6 6, 8.5 6.2, 8.2 8, 6.2 8.3, 6 6)), ((1 7, 2 6, 3 7, 2 8, 1 7)))";
+
+    @TempDir
+    Path dir;
+
+    @Test
+    void rasterize_seedPolygons_equalsTheLibraryOnTheBoundsGrid() throws IOException, ParseException {
+        Path wkt = dir.resolve("seed.wkt");
+        Files.writeString(wkt, SEED);
+        Path out = dir.resolve("seed.yaml");
+        DemoCommandTest.Result r = DemoCommandTest.run("rasterize", wkt.toString(), "--resolution", "0.05", "--bounds",
+                "0,0,10,10", "--out", out.toString());
+        assertEquals(0, r.code(), r.err());
+        assertEquals(PolygonRasterizer.rasterize(new WKTReader().read(SEED), GridGeometry.of(200, 200, 0.05)),
+                RosMap.read(out).grid());
+    }
+
+    @Test
+    void rasterize_withoutBounds_coversTheEnvelope() throws IOException {
+        Path wkt = dir.resolve("box.wkt");
+        Files.writeString(wkt, "POLYGON ((1 2, 3 2, 3 3, 1 3, 1 2))");
+        Path out = dir.resolve("box.yaml");
+        assertEquals(0, DemoCommandTest.run("rasterize", wkt.toString(), "--resolution", "0.5", "--out",
+                out.toString()).code());
+        GridGeometry g = RosMap.read(out).grid().geometry();
+        assertEquals(2, g.rows());
+        assertEquals(4, g.cols());
+        assertEquals(1.0, g.origin().x());
+        assertEquals(2.0, g.origin().y());
+    }
+
+    @Test
+    void rasterize_badInput_exitsWithOneLineAndWritesNothing() throws IOException {
+        Path bow = dir.resolve("bow.wkt");
+        Files.writeString(bow, "POLYGON ((0 0, 2 2, 2 0, 0 2, 0 0))");
+        Path out = dir.resolve("o.yaml");
+        DemoCommandTest.Result invalid = DemoCommandTest.run("rasterize", bow.toString(), "--resolution", "0.1",
+                "--out", out.toString());
+        assertEquals(3, invalid.code());
+        assertTrue(invalid.err().contains("Self-intersection at (1.0, 1.0)"), invalid.err());
+        assertEquals(1, invalid.err().lines().count());
+        assertFalse(Files.exists(out));
+        assertEquals(0, DemoCommandTest.run("rasterize", bow.toString(), "--resolution", "0.1", "--repair", "--out",
+                out.toString()).code());
+        Path wkt = dir.resolve("seed.wkt");
+        Files.writeString(wkt, SEED);
+        assertEquals(3, DemoCommandTest.run("rasterize", wkt.toString(), "--resolution", "0.05", "--bounds",
+                "0,0,5,5", "--out", dir.resolve("p.yaml").toString()).code());
+        assertEquals(2, DemoCommandTest.run("rasterize", wkt.toString(), "--resolution", "0.05", "--bounds",
+                "0,0,5", "--out", dir.resolve("p.yaml").toString()).code());
+        assertEquals(2, DemoCommandTest.run("rasterize", wkt.toString(), "--resolution", "-1", "--out",
+                dir.resolve("p.yaml").toString()).code());
+        assertFalse(Files.exists(dir.resolve("p.yaml")));
+    }
+}

@@ -1,0 +1,120 @@
+package io.envrep.geometry.io;
+
+import java.io.IOException;
+import java.io.Writer;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Locale;
+import java.util.Objects;
+import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.Geometry;
+import org.locationtech.jts.geom.GeometryFactory;
+import org.locationtech.jts.geom.util.GeometryFixer;
+import org.locationtech.jts.io.ParseException;
+import org.locationtech.jts.io.WKTReader;
+import org.locationtech.jts.io.WKTWriter;
+import org.locationtech.jts.io.geojson.GeoJsonReader;
+import org.locationtech.jts.io.geojson.GeoJsonWriter;
+import org.locationtech.jts.operation.valid.IsValidOp;
+import org.locationtech.jts.operation.valid.TopologyValidationError;
+
+/**
+ * Reads and writes obstacle geometry as WKT ({@code .wkt}) or GeoJSON ({@code .geojson}, {@code .json}) with the JTS
+ * readers, and checks it: an invalid geometry (self-intersection, ring not closed, ...) is refused with JTS
+ * {@link IsValidOp}'s reason and location unless repair is asked for ({@link GeometryFixer}); non-finite
+ * coordinates and empty geometry are refused.
+ */
+public final class GeometryFiles {
+
+    private GeometryFiles() {
+    }
+
+    /**
+     * Reads a geometry file.
+     *
+     * @param path   the file ({@code .wkt}, {@code .geojson} or {@code .json})
+     * @param repair whether to repair an invalid geometry with JTS GeometryFixer instead of refusing it
+     * @return the geometry
+     * @throws IOException              if the file cannot be read
+     * @throws IllegalArgumentException if the text does not parse, the geometry is empty, has a non-finite
+     *                                  coordinate, or is invalid (and not repaired); the message names the file
+     */
+    public static Geometry read(Path path, boolean repair) throws IOException {
+        String text = Files.readString(path, StandardCharsets.UTF_8);
+        String name = path.getFileName().toString().toLowerCase(Locale.ROOT);
+        Geometry g;
+        try {
+            if (name.endsWith(".wkt")) {
+                g = new WKTReader(new GeometryFactory()).read(text);
+            } else if (name.endsWith(".geojson") || name.endsWith(".json")) {
+                g = new GeoJsonReader(new GeometryFactory()).read(text);
+            } else {
+                throw new IllegalArgumentException(path + ": unknown geometry format; expected .wkt or .geojson");
+            }
+        } catch (ParseException e) {
+            throw new IllegalArgumentException(path + ": malformed " + (name.endsWith(".wkt") ? "WKT" : "GeoJSON")
+                    + ": " + e.getMessage().replace('\n', ' '));
+        } catch (RuntimeException e) {
+            if (e instanceof IllegalArgumentException) {
+                throw e;
+            }
+            // the GeoJSON reader throws class-cast and similar exceptions on JSON of the wrong shape
+            throw new IllegalArgumentException(path + ": malformed GeoJSON: " + e);
+        }
+        return check(g, path.toString(), repair);
+    }
+
+    /**
+     * Checks a geometry as {@link #read} does.
+     *
+     * @param g      the geometry
+     * @param source what it came from, for messages
+     * @param repair whether to repair an invalid geometry
+     * @return the geometry, or its repaired form
+     * @throws IllegalArgumentException if it is empty, has a non-finite coordinate or is invalid (and not repaired)
+     */
+    public static Geometry check(Geometry g, String source, boolean repair) {
+        Objects.requireNonNull(g, "g");
+        if (g.isEmpty()) {
+            throw new IllegalArgumentException(source + ": the geometry is empty (" + g.getGeometryType() + ")");
+        }
+        for (Coordinate c : g.getCoordinates()) {
+            if (!Double.isFinite(c.x) || !Double.isFinite(c.y)) {
+                throw new IllegalArgumentException(source + ": coordinates must be finite, got " + c);
+            }
+        }
+        IsValidOp valid = new IsValidOp(g);
+        if (!valid.isValid()) {
+            if (repair) {
+                return GeometryFixer.fix(g);
+            }
+            TopologyValidationError e = valid.getValidationError();
+            throw new IllegalArgumentException(source + ": invalid geometry: " + e.getMessage() + " at ("
+                    + e.getCoordinate().x + ", " + e.getCoordinate().y + "); expected a valid geometry, or a read with repair");
+        }
+        return g;
+    }
+
+    /**
+     * Writes a geometry as WKT or GeoJSON, chosen by the file name.
+     *
+     * @param g    the geometry
+     * @param name the target file name ({@code .wkt} or {@code .geojson})
+     * @param out  the destination; written, not closed
+     * @throws IOException              if writing fails
+     * @throws IllegalArgumentException for another extension
+     */
+    public static void write(Geometry g, String name, Writer out) throws IOException {
+        String n = name.toLowerCase(Locale.ROOT);
+        if (n.endsWith(".wkt")) {
+            out.write(new WKTWriter(2).write(g));
+        } else if (n.endsWith(".geojson") || n.endsWith(".json")) {
+            out.write(new GeoJsonWriter().write(g));
+        } else {
+            throw new IllegalArgumentException(name + ": unknown geometry format; expected .wkt or .geojson");
+        }
+        out.write('\n');
+        out.flush();
+    }
+}
