@@ -14,4 +14,5 @@ module io.envrep.geometry {
     exports io.envrep.geometry.raster;
     exports io.envrep.geometry.segment;
     exports io.envrep.geometry.io;
+    exports io.envrep.geometry.vector;
 }

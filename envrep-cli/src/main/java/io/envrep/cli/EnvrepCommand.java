@@ -9,7 +9,7 @@ import picocli.CommandLine.Command;
         description = "Environment representations for mobile robots: occupancy grids, distance fields, "
                 + "signed distance fields and inflation.",
         subcommands = {DemoCommand.class, InfoCommand.class, ConvertCommand.class, SdfCommand.class,
-            InflateCommand.class, CostmapCommand.class, ScansCommand.class, RasterizeCommand.class,
+            InflateCommand.class, CostmapCommand.class, ScansCommand.class, RasterizeCommand.class, VectorizeCommand.class,
             picocli.CommandLine.HelpCommand.class})
 final class EnvrepCommand {
 }

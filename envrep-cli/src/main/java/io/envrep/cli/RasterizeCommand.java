@@ -79,12 +79,13 @@ final class RasterizeCommand implements Callable<Integer> {
         Envelope env = g.getEnvelopeInternal();
         if (b == null) {
             b = new double[] {env.getMinX(), env.getMinY(), env.getMaxX(), env.getMaxY()};
-        } else if (!new Envelope(b[0], b[2], b[1], b[3]).contains(env)) {
+        } else if (!contains(b, env)) {
             throw new CliException(CliException.DATA, geometry + ": the geometry's envelope " + env
                     + " is not inside --bounds " + bounds);
         }
-        long cols = Math.max(1, (long) Math.ceil((b[2] - b[0]) / resolution));
-        long rows = Math.max(1, (long) Math.ceil((b[3] - b[1]) / resolution));
+        // whole cells, with a relative 1e-9 of slack so that 30.2 m at 0.05 m is 604 cells, not 605
+        long cols = Math.max(1, (long) Math.ceil((b[2] - b[0]) / resolution - 1e-9));
+        long rows = Math.max(1, (long) Math.ceil((b[3] - b[1]) / resolution - 1e-9));
         if (rows * cols > GridGeometry.MAX_CELLS) {
             throw new CliException(CliException.DATA, geometry + ": " + rows + " x " + cols + " cells at "
                     + resolution + " m is more than " + GridGeometry.MAX_CELLS + " cells");
@@ -96,6 +97,14 @@ final class RasterizeCommand implements Callable<Integer> {
         MapFiles.addGrid(outputs, out, OccupancyValues.of(grid), RosMap.Mode.TRINARY, imageFormat);
         outputs.refuseOverwriting(List.of(geometry)).commit();
         return 0;
+    }
+
+    /** Whether the bounds contain the envelope, up to a relative 1e-9 (cell corners carry rounding). */
+    private static boolean contains(double[] b, Envelope env) {
+        double slack = 1e-9 * Math.max(1, Math.max(Math.max(Math.abs(b[0]), Math.abs(b[2])),
+                Math.max(Math.abs(b[1]), Math.abs(b[3]))));
+        return env.getMinX() >= b[0] - slack && env.getMaxX() <= b[2] + slack && env.getMinY() >= b[1] - slack
+                && env.getMaxY() <= b[3] + slack;
     }
 
     private double[] parseBounds(String text) {

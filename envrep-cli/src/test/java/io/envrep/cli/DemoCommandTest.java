@@ -158,7 +158,7 @@ class DemoCommandTest {
 
     @ParameterizedTest
     @org.junit.jupiter.params.provider.ValueSource(strings = {"demo", "info", "convert", "sdf", "inflate", "costmap",
-        "scans", "rasterize"})
+        "scans", "rasterize", "vectorize"})
     void help_ofEveryCommand_rendersWithoutWarnings(String command) {
         Result r = run(command, "--help");
         assertEquals(0, r.code());

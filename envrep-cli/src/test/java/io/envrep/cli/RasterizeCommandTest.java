@@ -49,6 +49,31 @@ class RasterizeCommandTest {
         assertEquals(2.0, g.origin().y());
     }
 
+    /** vectorize then rasterize over the same bounds gives the depot map's occupied cells back. */
+    @Test
+    void vectorizeThenRasterize_depot_givesTheOccupiedCellsBack() throws IOException {
+        Path depot = Path.of("../testdata/maps/depot/depot.yaml");
+        Path wkt = dir.resolve("depot.wkt");
+        DemoCommandTest.Result v = DemoCommandTest.run("vectorize", depot.toString(), "--out", wkt.toString());
+        assertEquals(0, v.code(), v.err());
+        Path back = dir.resolve("back.yaml");
+        DemoCommandTest.Result r = DemoCommandTest.run("rasterize", wkt.toString(), "--resolution", "0.05", "--bounds",
+                "0,0,30.2,15.35", "--out", back.toString());
+        assertEquals(0, r.code(), r.err());
+        var original = RosMap.read(depot).grid();
+        var again = RosMap.read(back).grid();
+        assertEquals(original.geometry().rows(), again.geometry().rows());
+        assertEquals(original.count(io.envrep.core.grid.CellState.OCCUPIED),
+                again.count(io.envrep.core.grid.CellState.OCCUPIED));
+        for (int row = 0; row < original.geometry().rows(); row++) {
+            for (int col = 0; col < original.geometry().cols(); col++) {
+                assertEquals(original.isOccupied(row, col), again.isOccupied(row, col), "(" + row + ", " + col + ")");
+            }
+        }
+        assertEquals(2, DemoCommandTest.run("vectorize", depot.toString(), "--out", dir.resolve("x.png").toString())
+                .code());
+    }
+
     @Test
     void rasterize_badInput_exitsWithOneLineAndWritesNothing() throws IOException {
         Path bow = dir.resolve("bow.wkt");

@@ -1,0 +1,4 @@
+/**
+ * Vectorisation of occupancy grids into JTS polygons.
+ */
+package io.envrep.geometry.vector;
