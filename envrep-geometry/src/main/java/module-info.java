@@ -15,4 +15,5 @@ module io.envrep.geometry {
     exports io.envrep.geometry.segment;
     exports io.envrep.geometry.io;
     exports io.envrep.geometry.vector;
+    exports io.envrep.geometry.cspace;
 }

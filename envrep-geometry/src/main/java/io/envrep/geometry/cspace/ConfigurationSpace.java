@@ -1,0 +1,152 @@
+package io.envrep.geometry.cspace;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+import org.locationtech.jts.algorithm.ConvexHull;
+import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.Geometry;
+import org.locationtech.jts.geom.GeometryFactory;
+import org.locationtech.jts.geom.LineString;
+import org.locationtech.jts.geom.Polygon;
+import org.locationtech.jts.geom.Polygonal;
+import org.locationtech.jts.operation.union.UnaryUnionOp;
+import org.locationtech.jts.triangulate.polygon.PolygonTriangulator;
+
+/**
+ * Configuration-space obstacles by the seed's point-robot reduction: a robot with footprint R (robot frame) at
+ * position p collides with the obstacles O iff {@code p ∈ O ⊕ (−R)} (seed section 2's theorem).
+ *
+ * <ul>
+ *   <li>Disc: {@code O ⊕ (−disc(r))} is O buffered by r. JTS approximates the round parts by polygon segments; here
+ *       the buffer distance is enlarged so that the polygon <em>circumscribes</em> the true rounded set, so the
+ *       result is conservative (it never misses a colliding position).</li>
+ *   <li>Polygon at a heading θ: the footprint is rotated by θ and reflected; a convex obstacle part plus a convex
+ *       footprint is the convex hull of the vertex sums (exact); non-convex footprints are triangulated (JTS
+ *       PolygonTriangulator), non-convex obstacles contribute their edges swept by each convex footprint piece
+ *       plus the obstacle itself, and everything is united (exact up to floating point).</li>
+ * </ul>
+ */
+public final class ConfigurationSpace {
+
+    private static final int QUADRANT_SEGMENTS = 16;
+
+    private ConfigurationSpace() {
+    }
+
+    /**
+     * The C-space obstacles of a disc robot: O buffered by r, circumscribing the true set.
+     *
+     * @param obstacles    the obstacles
+     * @param radiusMeters the disc radius, finite and {@code >= 0}
+     * @return the C-space obstacles
+     * @throws IllegalArgumentException if the radius is invalid
+     */
+    public static Geometry disc(Geometry obstacles, double radiusMeters) {
+        Objects.requireNonNull(obstacles, "obstacles");
+        if (!(radiusMeters >= 0) || !Double.isFinite(radiusMeters)) {
+            throw new IllegalArgumentException("radius must be finite and >= 0 m, got " + radiusMeters);
+        }
+        // a buffer arc of QUADRANT_SEGMENTS per quarter has chords of angle pi / (2 q); their midpoints lie at
+        // r cos(pi / (4 q)) from the centre, so dividing by that cosine makes the polygon contain the true arc
+        double circumscribed = radiusMeters / Math.cos(Math.PI / (4.0 * QUADRANT_SEGMENTS));
+        return obstacles.buffer(circumscribed, QUADRANT_SEGMENTS);
+    }
+
+    /**
+     * The C-space obstacles of a polygon footprint at a heading: {@code O ⊕ (−R_θ)}.
+     *
+     * @param obstacles    polygonal obstacles
+     * @param footprint    the footprint in the robot frame (a valid polygon, metres)
+     * @param headingRadians the robot's heading θ
+     * @return the C-space obstacles
+     * @throws IllegalArgumentException if the obstacles are not polygonal, the footprint is invalid or a value is
+     *                                  not finite
+     */
+    public static Geometry footprint(Geometry obstacles, Polygon footprint, double headingRadians) {
+        Objects.requireNonNull(obstacles, "obstacles");
+        Objects.requireNonNull(footprint, "footprint");
+        if (!Double.isFinite(headingRadians)) {
+            throw new IllegalArgumentException("heading must be finite, got " + headingRadians);
+        }
+        if (!footprint.isValid() || footprint.isEmpty()) {
+            throw new IllegalArgumentException("footprint must be a valid, non-empty polygon, got " + footprint);
+        }
+        GeometryFactory f = obstacles.getFactory();
+        double cos = Math.cos(headingRadians);
+        double sin = Math.sin(headingRadians);
+        // -R_theta: rotate by the heading, then reflect through the origin
+        Coordinate[] fc = footprint.getExteriorRing().getCoordinates();
+        Coordinate[] reflected = new Coordinate[fc.length];
+        for (int i = 0; i < fc.length; i++) {
+            reflected[i] = new Coordinate(-(cos * fc[i].x - sin * fc[i].y), -(sin * fc[i].x + cos * fc[i].y));
+        }
+        Polygon minusR = f.createPolygon(reflected);
+        List<Polygon> pieces = isConvex(minusR) ? List.of(minusR) : triangles(minusR);
+        List<Geometry> parts = new ArrayList<>();
+        for (int i = 0; i < obstacles.getNumGeometries(); i++) {
+            Geometry o = obstacles.getGeometryN(i);
+            if (!(o instanceof Polygonal)) {
+                throw new IllegalArgumentException("obstacles must be polygonal, got " + o.getGeometryType());
+            }
+            if (o.isEmpty()) {
+                continue;
+            }
+            for (Polygon piece : pieces) {
+                if (o instanceof Polygon && isConvex((Polygon) o)) {
+                    parts.add(hullOfSums(o.getCoordinates(), piece.getCoordinates(), f));
+                } else {
+                    // the obstacle, shifted by one point of the piece (to cover its interior), and every edge of
+                    // its boundary swept by the piece
+                    parts.add(shifted(o, piece.getCoordinate()));
+                    Geometry boundary = o.getBoundary();
+                    for (int k = 0; k < boundary.getNumGeometries(); k++) {
+                        Coordinate[] ring = ((LineString) boundary.getGeometryN(k)).getCoordinates();
+                        for (int e = 0; e + 1 < ring.length; e++) {
+                            parts.add(hullOfSums(new Coordinate[] {ring[e], ring[e + 1]}, piece.getCoordinates(), f));
+                        }
+                    }
+                }
+            }
+        }
+        return parts.isEmpty() ? f.createPolygon() : UnaryUnionOp.union(parts);
+    }
+
+    private static Geometry hullOfSums(Coordinate[] a, Coordinate[] b, GeometryFactory f) {
+        Coordinate[] sums = new Coordinate[a.length * b.length];
+        int k = 0;
+        for (Coordinate p : a) {
+            for (Coordinate q : b) {
+                sums[k++] = new Coordinate(p.x + q.x, p.y + q.y);
+            }
+        }
+        return new ConvexHull(sums, f).getConvexHull();
+    }
+
+    private static Geometry shifted(Geometry g, Coordinate by) {
+        Geometry copy = g.copy();
+        copy.apply((org.locationtech.jts.geom.CoordinateFilter) c -> {
+            c.x += by.x;
+            c.y += by.y;
+        });
+        copy.geometryChanged();
+        return copy;
+    }
+
+    private static boolean isConvex(Polygon p) {
+        if (p.getNumInteriorRing() > 0) {
+            return false;
+        }
+        Geometry hull = p.convexHull();
+        return Math.abs(hull.getArea() - p.getArea()) <= 1e-12 * Math.max(1, hull.getArea());
+    }
+
+    private static List<Polygon> triangles(Polygon p) {
+        Geometry t = PolygonTriangulator.triangulate(p);
+        List<Polygon> out = new ArrayList<>();
+        for (int i = 0; i < t.getNumGeometries(); i++) {
+            out.add((Polygon) t.getGeometryN(i));
+        }
+        return out;
+    }
+}
