@@ -27,8 +27,8 @@ import picocli.CommandLine.Spec;
 /** {@code envrep rasterize GEOMETRY --resolution R --out MAP}: obstacle polygons to an occupancy grid. */
 @Command(name = "rasterize", mixinStandardHelpOptions = true,
         description = "Rasterises obstacle polygons (.wkt or .geojson) into an occupancy map: with the center rule a "
-                + "cell is occupied iff its centre is inside a polygon (the seed's point_in_polygon). The grid covers "
-                + "--bounds, or the geometry's envelope rounded out to whole cells.")
+                + "cell is occupied iff its centre is inside a polygon (the seed's point_in_polygon); any and all "
+                + "bracket it. The grid covers --bounds, or the geometry's envelope rounded out to whole cells.")
 final class RasterizeCommand implements Callable<Integer> {
 
     @Spec
@@ -45,7 +45,8 @@ final class RasterizeCommand implements Callable<Integer> {
     private String bounds;
 
     @Option(names = "--rule", defaultValue = "CENTER", paramLabel = "RULE",
-            description = "which cells a polygon occupies: center (the cell centre is inside; default)")
+            description = "which cells a polygon occupies: center (the cell centre is inside; default), any (every "
+                    + "cell it touches, conservative; lines allowed) or all (cells entirely inside)")
     private RasterRule rule;
 
     @Option(names = "--repair", description = "repair invalid polygons (JTS GeometryFixer) instead of refusing them")

@@ -3,15 +3,19 @@ package io.envrep.geometry.raster;
 import io.envrep.core.grid.CellState;
 import io.envrep.core.grid.GridGeometry;
 import io.envrep.core.grid.OccupancyGrid;
+import io.envrep.core.grid.WorldPoint;
+import io.envrep.core.occupancy.RayTracer;
 import io.envrep.geometry.internal.ScanlineKernel;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
 import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.Geometry;
-import org.locationtech.jts.geom.LinearRing;
+import org.locationtech.jts.geom.GeometryCollection;
+import org.locationtech.jts.geom.LineString;
+import org.locationtech.jts.geom.prep.PreparedGeometry;
+import org.locationtech.jts.geom.prep.PreparedGeometryFactory;
 import org.locationtech.jts.geom.Polygon;
-import org.locationtech.jts.geom.Polygonal;
 
 /**
  * Rasterises polygonal JTS geometry (a {@link Polygon}, a {@code MultiPolygon}, or a collection of them) into an
@@ -105,7 +109,9 @@ public final class PolygonRasterizer {
     public void applyTo(Geometry geometry, OccupancyGrid.Builder builder) {
         Objects.requireNonNull(geometry, "geometry");
         Objects.requireNonNull(builder, "builder");
-        List<Polygon> polygons = polygonsOf(geometry);
+        List<Polygon> polygons = new ArrayList<>();
+        List<LineString> lines = new ArrayList<>();
+        collect(geometry, polygons, lines, options.rule() == RasterRule.ANY);
         GridGeometry g = builder.geometry();
         double yaw = g.origin().yaw();
         // Zero yaw: evaluate in world coordinates (centres include the origin). Otherwise: in the grid frame.
@@ -113,15 +119,93 @@ public final class PolygonRasterizer {
         double oy = yaw == 0.0 ? g.origin().y() : 0.0;
         double[] xs = centres(ox, g.resolution(), g.cols());
         double[] ys = centres(oy, g.resolution(), g.rows());
+        byte occupied = (byte) CellState.OCCUPIED.code();
         byte[] codes = builder.codesView();
+        byte[] center = options.rule() == RasterRule.ALL ? new byte[codes.length] : codes;
         for (Polygon p : polygons) {
             double[][] rings = new double[1 + p.getNumInteriorRing()][];
             rings[0] = ringCoordinates(p.getExteriorRing(), g);
             for (int h = 0; h < p.getNumInteriorRing(); h++) {
                 rings[h + 1] = ringCoordinates(p.getInteriorRingN(h), g);
             }
-            ScanlineKernel.fillCenters(rings, g.rows(), g.cols(), xs, ys, codes, (byte) CellState.OCCUPIED.code());
+            ScanlineKernel.fillCenters(rings, g.rows(), g.cols(), xs, ys, center, occupied);
         }
+        if (options.rule() == RasterRule.CENTER) {
+            return;
+        }
+        // the cells the boundaries (and lines) pass through, by the exact traversal in grid units
+        boolean[] boundary = new boolean[codes.length];
+        List<LineString> outlines = new ArrayList<>(lines);
+        for (Polygon p : polygons) {
+            outlines.add(p.getExteriorRing());
+            for (int h = 0; h < p.getNumInteriorRing(); h++) {
+                outlines.add(p.getInteriorRingN(h));
+            }
+        }
+        for (LineString line : outlines) {
+            double[] xy = ringCoordinates(line, g);
+            double sx = yaw == 0.0 ? g.origin().x() : 0.0;
+            double sy = yaw == 0.0 ? g.origin().y() : 0.0;
+            double res = g.resolution();
+            for (int i = 0; i + 3 < xy.length; i += 2) {
+                RayTracer.traverse((xy[i] - sx) / res, (xy[i + 1] - sy) / res, (xy[i + 2] - sx) / res,
+                        (xy[i + 3] - sy) / res, RayTracer.Traversal.EXACT, (row, col) -> {
+                            if (g.contains(row, col)) {
+                                boundary[row * g.cols() + col] = true;
+                            }
+                            return true;
+                        });
+            }
+        }
+        if (options.rule() == RasterRule.ANY) {
+            for (int i = 0; i < codes.length; i++) {
+                if (boundary[i]) {
+                    codes[i] = occupied;
+                }
+            }
+            return;
+        }
+        // ALL: CENTER cells away from the boundary are inside; next to it, test the closed square exactly
+        Geometry union = geometry.getFactory().buildGeometry(new ArrayList<Geometry>(polygons));
+        PreparedGeometry prepared = PreparedGeometryFactory.prepare(union);
+        int cols = g.cols();
+        for (int r = 0; r < g.rows(); r++) {
+            for (int c = 0; c < cols; c++) {
+                int i = r * cols + c;
+                if (center[i] != occupied) {
+                    continue;
+                }
+                if (!nearBoundary(boundary, g.rows(), cols, r, c) || prepared.covers(square(geometry, g, r, c))) {
+                    codes[i] = occupied;
+                }
+            }
+        }
+    }
+
+    private static boolean nearBoundary(boolean[] boundary, int rows, int cols, int r, int c) {
+        for (int dr = -1; dr <= 1; dr++) {
+            for (int dc = -1; dc <= 1; dc++) {
+                int rr = r + dr;
+                int cc = c + dc;
+                if (rr >= 0 && cc >= 0 && rr < rows && cc < cols && boundary[rr * cols + cc]) {
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
+
+    private static Polygon square(Geometry like, GridGeometry g, int r, int c) {
+        double res = g.resolution();
+        Coordinate[] cs = new Coordinate[5];
+        double[][] corners = {{c * res, r * res}, {(c + 1) * res, r * res}, {(c + 1) * res, (r + 1) * res},
+            {c * res, (r + 1) * res}};
+        for (int k = 0; k < 4; k++) {
+            WorldPoint w = g.gridToWorld(corners[k][0], corners[k][1]);
+            cs[k] = new Coordinate(w.x(), w.y());
+        }
+        cs[4] = cs[0];
+        return like.getFactory().createPolygon(cs);
     }
 
     /**
@@ -149,7 +233,7 @@ public final class PolygonRasterizer {
         return c;
     }
 
-    private static double[] ringCoordinates(LinearRing ring, GridGeometry g) {
+    private static double[] ringCoordinates(LineString ring, GridGeometry g) {
         Coordinate[] cs = ring.getCoordinates();
         double[] xy = new double[2 * cs.length];
         double yaw = g.origin().yaw();
@@ -175,23 +259,24 @@ public final class PolygonRasterizer {
         return xy;
     }
 
-    private static List<Polygon> polygonsOf(Geometry geometry) {
+    private static void collect(Geometry geometry, List<Polygon> polygons, List<LineString> lines,
+            boolean linesAllowed) {
         if (geometry.isEmpty()) {
             throw new IllegalArgumentException("geometry must not be empty, got " + geometry.getGeometryType()
                     + " EMPTY");
         }
-        List<Polygon> polygons = new ArrayList<>();
         for (int i = 0; i < geometry.getNumGeometries(); i++) {
             Geometry part = geometry.getGeometryN(i);
             if (part instanceof Polygon) {
                 polygons.add((Polygon) part);
-            } else if (part != geometry && part.getNumGeometries() > 0 && part instanceof Polygonal) {
-                polygons.addAll(polygonsOf(part));
+            } else if (part instanceof LineString && linesAllowed) {
+                lines.add((LineString) part);
+            } else if (part instanceof GeometryCollection) {
+                collect(part, polygons, lines, linesAllowed);
             } else {
-                throw new IllegalArgumentException("geometry must be polygonal (Polygon or MultiPolygon), got "
-                        + part.getGeometryType());
+                throw new IllegalArgumentException("geometry must be polygonal (Polygon or MultiPolygon)"
+                        + (linesAllowed ? " or linear" : "") + ", got " + part.getGeometryType());
             }
         }
-        return polygons;
     }
 }

@@ -12,5 +12,16 @@ public enum RasterRule {
      * inside, points on a right or upper edge depend on that arithmetic, exactly as in the seed. Holes and the
      * rings of one polygon combine by parity; several polygons combine by union.
      */
-    CENTER
+    CENTER,
+    /**
+     * Every cell that contains a point of the geometry, with the grid's half-open cells ({@code [c, c + 1) x
+     * [r, r + 1)}): the CENTER cells plus every cell the polygon boundaries (and line strings) pass through, by the
+     * exact ray traversal. Conservative: the marked cells cover the whole geometry. Lines are allowed.
+     */
+    ANY,
+    /**
+     * Cells whose closed square lies entirely inside a polygon: the CENTER cells, minus those next to the boundary
+     * whose square the polygon does not cover (tested exactly with JTS). A subset of CENTER.
+     */
+    ALL
 }

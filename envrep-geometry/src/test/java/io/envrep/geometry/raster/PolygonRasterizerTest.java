@@ -83,6 +83,53 @@ class PolygonRasterizerTest {
         }
     }
 
+    /** CENTER ⊆ ANY and ALL ⊆ CENTER; ANY covers the geometry; ALL cells lie inside it (JTS covers). */
+    @Test
+    void anyAndAll_bracketCenter_onSeededRandomPolygons() {
+        Random random = new Random(99L);
+        for (int k = 0; k < 40; k++) {
+            GridGeometry g = new GridGeometry(30, 30, 0.1, k % 3 == 0 ? new io.envrep.core.grid.Pose2D(0.2, -0.3, 0.5)
+                    : Pose2D.ofPosition(0, 0));
+            Polygon p = randomPolygon(random, 1.5, 1.5, 1.2, k % 2 == 0);
+            OccupancyGrid center = PolygonRasterizer.rasterize(p, g);
+            OccupancyGrid any = PolygonRasterizer.of(new PolygonRasterizer.Options(RasterRule.ANY,
+                    CenterArithmetic.STANDARD)).apply(p, g);
+            OccupancyGrid all = PolygonRasterizer.of(new PolygonRasterizer.Options(RasterRule.ALL,
+                    CenterArithmetic.STANDARD)).apply(p, g);
+            for (int r = 0; r < 30; r++) {
+                for (int c = 0; c < 30; c++) {
+                    assertTrue(!center.isOccupied(r, c) || any.isOccupied(r, c), "CENTER in ANY at " + r + "," + c);
+                    assertTrue(!all.isOccupied(r, c) || center.isOccupied(r, c), "ALL in CENTER at " + r + "," + c);
+                    if (all.isOccupied(r, c)) {
+                        WorldPoint a = g.gridToWorld(c * 0.1, r * 0.1);
+                        WorldPoint b = g.gridToWorld((c + 1) * 0.1, (r + 1) * 0.1);
+                        WorldPoint d = g.gridToWorld((c + 1) * 0.1, r * 0.1);
+                        WorldPoint e = g.gridToWorld(c * 0.1, (r + 1) * 0.1);
+                        Polygon square = F.createPolygon(new Coordinate[] {new Coordinate(a.x(), a.y()),
+                            new Coordinate(d.x(), d.y()), new Coordinate(b.x(), b.y()), new Coordinate(e.x(), e.y()),
+                            new Coordinate(a.x(), a.y())});
+                        assertTrue(p.covers(square), "ALL cell inside at " + r + "," + c);
+                    }
+                }
+            }
+            for (Coordinate v : p.getCoordinates()) {
+                g.worldToCell(new WorldPoint(v.x, v.y)).ifPresent(cell -> assertTrue(any.isOccupied(cell.row(),
+                        cell.col()), "ANY covers vertex " + v));
+            }
+            assertTrue(any.count(CellState.OCCUPIED) >= center.count(CellState.OCCUPIED));
+        }
+    }
+
+    @Test
+    void any_marksTheCellsALinePassesThrough() {
+        GridGeometry g = GridGeometry.of(10, 10, 1.0);
+        OccupancyGrid grid = PolygonRasterizer.of(new PolygonRasterizer.Options(RasterRule.ANY,
+                CenterArithmetic.STANDARD)).apply(F.createLineString(new Coordinate[] {new Coordinate(0.5, 0.5),
+                    new Coordinate(5.5, 0.5)}), g);
+        assertEquals(6, grid.count(CellState.OCCUPIED));
+        assertTrue(grid.isOccupied(0, 0) && grid.isOccupied(0, 5) && !grid.isOccupied(0, 6));
+    }
+
     @Test
     void center_polygonWithHole_leavesTheHoleFree() {
         LinearRing shell = F.createLinearRing(new Coordinate[] {new Coordinate(0, 0), new Coordinate(1, 0),
