@@ -167,6 +167,26 @@ public final class GeometricMap {
     }
 
     /**
+     * The exact signed distance field of the map sampled at every cell centre of a grid (metres, row-major, row 0
+     * at the bottom; negative inside polygons): {@link #signedDistance} at
+     * {@link io.envrep.core.grid.GridGeometry#cellCenter}. O(cells log segments).
+     *
+     * @param grid the frame to sample
+     * @return one value per cell
+     */
+    public double[] sampleSignedDistance(io.envrep.core.grid.GridGeometry grid) {
+        Objects.requireNonNull(grid, "grid");
+        double[] out = new double[grid.cellCount()];
+        for (int r = 0; r < grid.rows(); r++) {
+            for (int c = 0; c < grid.cols(); c++) {
+                io.envrep.core.grid.WorldPoint w = grid.cellCenter(r, c);
+                out[r * grid.cols() + c] = signedDistance(new Coordinate(w.x(), w.y()));
+            }
+        }
+        return out;
+    }
+
+    /**
      * The nearest segment, if the map has any within a distance.
      *
      * @param p          a point

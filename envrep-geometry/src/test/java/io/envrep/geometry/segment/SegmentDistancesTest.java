@@ -108,6 +108,55 @@ class SegmentDistancesTest {
         assertEquals(map.distance(points.get(17)), residuals[17]);
     }
 
+    /**
+     * The seed's Problem 3 bound, where it holds: the grid SDF of the CENTER rasterisation differs from the exact SDF
+     * by at most √2/2·Δ (discretisation) plus √2/2·Δ (the CENTER convention measures to cell centres), i.e. √2·Δ,
+     * for cells whose nearest boundary point lies on an edge at least 3 cells from its corners. Near corners the
+     * seed's Hausdorff argument fails (a wedge can hold no cell centre for a while: this test first found 0.142 m >
+     * √2·0.1 m next to a corner), so there only the exact one-sided bound is asserted: outside the polygon the grid
+     * distance, measured to occupied centres that all lie inside it, is never below the exact distance.
+     */
+    @Test
+    void gridSdf_isWithinProblem3BoundOfTheExactSdf_awayFromCorners() {
+        Random random = new Random(3L);
+        double res = 0.1;
+        io.envrep.core.grid.GridGeometry g = io.envrep.core.grid.GridGeometry.of(40, 40, res);
+        int bounded = 0;
+        for (int k = 0; k < 20; k++) {
+            Coordinate[] pts = new Coordinate[8];
+            for (int i = 0; i < 8; i++) {
+                pts[i] = new Coordinate(1 + random.nextDouble() * 2, 1 + random.nextDouble() * 2);
+            }
+            Geometry hull = new org.locationtech.jts.algorithm.ConvexHull(pts, F).getConvexHull();
+            if (!(hull instanceof Polygon) || hull.getArea() < 0.5) {
+                continue;
+            }
+            GeometricMap map = GeometricMap.of(hull);
+            double[] exact = map.sampleSignedDistance(g);
+            io.envrep.core.grid.OccupancyGrid grid = io.envrep.geometry.raster.PolygonRasterizer.rasterize(hull, g);
+            io.envrep.core.sdf.SignedDistanceField sdf = io.envrep.core.sdf.SignedDistanceField.compute(grid);
+            for (int r = 0; r < 40; r++) {
+                for (int c = 0; c < 40; c++) {
+                    double gridValue = sdf.signedDistanceMeters(r, c);
+                    double exactValue = exact[r * 40 + c];
+                    if (!grid.isOccupied(r, c)) {
+                        assertTrue(gridValue >= exactValue - 1e-9, "k " + k + " (" + r + ", " + c + ")");
+                    }
+                    io.envrep.core.grid.WorldPoint w = g.cellCenter(r, c);
+                    Coordinate p = new Coordinate(w.x(), w.y());
+                    LineSegment s = map.nearestSegment(p);
+                    Coordinate q = SegmentDistances.closestPoint(p, s.p0, s.p1);
+                    if (q.distance(s.p0) >= 3 * res && q.distance(s.p1) >= 3 * res) {
+                        double diff = Math.abs(gridValue - exactValue);
+                        assertTrue(diff <= Math.sqrt(2) * res + 1e-9, "k " + k + " (" + r + ", " + c + "): " + diff);
+                        bounded++;
+                    }
+                }
+            }
+        }
+        assertTrue(bounded > 5000, "cells checked against the bound: " + bounded);
+    }
+
     @Test
     void geometricMap_withoutSegments_isRefused() {
         assertThrows(IllegalArgumentException.class, () -> GeometricMap.of(F.createPolygon()));
