@@ -17,12 +17,107 @@ import org.jgrapht.graph.SimpleWeightedGraph;
  */
 public final class TopologicalMap {
 
+    /** Shortest-route algorithms. */
+    public enum Algorithm {
+        /** Dijkstra's algorithm, O((V + E) log V). */
+        DIJKSTRA,
+        /** A* with the Euclidean distance between place positions as heuristic (needs admissible weights). */
+        A_STAR,
+        /** Dijkstra from both ends at once. */
+        BIDIRECTIONAL_DIJKSTRA
+    }
+
     private final Graph<Place, Connection> graph;
     private final Map<Long, Place> placesById;
+    private final boolean euclideanAdmissible;
 
     private TopologicalMap(Graph<Place, Connection> graph, Map<Long, Place> placesById) {
         this.graph = new AsUnmodifiableGraph<>(graph);
         this.placesById = Map.copyOf(placesById);
+        boolean admissible = true;
+        for (Connection c : graph.edgeSet()) {
+            Place a = graph.getEdgeSource(c);
+            Place b = graph.getEdgeTarget(c);
+            double length = Math.hypot(a.position().x() - b.position().x(), a.position().y() - b.position().y());
+            admissible &= c.weight() >= length;
+        }
+        this.euclideanAdmissible = admissible;
+    }
+
+    /**
+     * Whether every connection weighs at least the straight-line distance between its places, which makes the
+     * Euclidean heuristic admissible, so that {@link Algorithm#A_STAR} finds minimum-cost routes.
+     *
+     * @return true if A* is exact on this map
+     */
+    public boolean isEuclideanHeuristicAdmissible() {
+        return euclideanAdmissible;
+    }
+
+    /**
+     * The minimum-cost route by a chosen algorithm.
+     *
+     * @param fromId    the start place id
+     * @param toId      the goal place id
+     * @param algorithm the algorithm
+     * @return the route, or {@link Route#none()}
+     * @throws IllegalArgumentException if an id is not a place of this map
+     * @throws IllegalStateException    for A* on a map whose weights make the Euclidean heuristic inadmissible
+     */
+    public Route route(long fromId, long toId, Algorithm algorithm) {
+        Place from = place(fromId);
+        Place to = place(toId);
+        org.jgrapht.alg.interfaces.ShortestPathAlgorithm<Place, Connection> alg;
+        switch (algorithm) {
+            case A_STAR:
+                if (!euclideanAdmissible) {
+                    throw new IllegalStateException("A* needs every connection weight >= the straight-line distance "
+                            + "between its places (the Euclidean heuristic is not admissible on this map); use "
+                            + "DIJKSTRA");
+                }
+                alg = new org.jgrapht.alg.shortestpath.AStarShortestPath<>(graph, (a, b) -> Math.hypot(
+                        a.position().x() - b.position().x(), a.position().y() - b.position().y()));
+                break;
+            case BIDIRECTIONAL_DIJKSTRA:
+                alg = new org.jgrapht.alg.shortestpath.BidirectionalDijkstraShortestPath<>(graph);
+                break;
+            default:
+                alg = new DijkstraShortestPath<>(graph);
+        }
+        GraphPath<Place, Connection> path = alg.getPath(from, to);
+        return path == null ? Route.none() : new Route(true, path.getVertexList(), path.getWeight());
+    }
+
+    /**
+     * Up to k loopless routes in order of cost (Yen's algorithm).
+     *
+     * @param fromId the start place id
+     * @param toId   the goal place id
+     * @param k      how many, {@code >= 1}
+     * @return the routes, cheapest first; empty when the goal cannot be reached
+     * @throws IllegalArgumentException if an id is unknown or k is below 1
+     */
+    public java.util.List<Route> alternatives(long fromId, long toId, int k) {
+        if (k < 1) {
+            throw new IllegalArgumentException("k must be >= 1, got " + k);
+        }
+        Place from = place(fromId);
+        Place to = place(toId);
+        java.util.List<Route> routes = new java.util.ArrayList<>();
+        for (GraphPath<Place, Connection> p : new org.jgrapht.alg.shortestpath.YenKShortestPath<>(graph)
+                .getPaths(from, to, k)) {
+            routes.add(new Route(true, p.getVertexList(), p.getWeight()));
+        }
+        return routes;
+    }
+
+    /**
+     * All places, in no particular order.
+     *
+     * @return the places
+     */
+    public java.util.Collection<Place> places() {
+        return placesById.values();
     }
 
     /**
