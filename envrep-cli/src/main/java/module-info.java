@@ -5,6 +5,7 @@
 module io.envrep.cli {
     requires io.envrep.core;
     requires io.envrep.geometry;
+    requires io.envrep.graph;
     requires info.picocli;
     requires com.fasterxml.jackson.databind;
 

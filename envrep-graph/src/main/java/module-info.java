@@ -8,6 +8,8 @@
 module io.envrep.graph {
     requires transitive io.envrep.core;
     requires transitive org.jgrapht.core;
+    requires com.fasterxml.jackson.databind;
 
     exports io.envrep.graph.topology;
+    exports io.envrep.graph.io;
 }

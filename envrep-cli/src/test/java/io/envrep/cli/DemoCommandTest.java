@@ -158,7 +158,7 @@ class DemoCommandTest {
 
     @ParameterizedTest
     @org.junit.jupiter.params.provider.ValueSource(strings = {"demo", "info", "convert", "sdf", "inflate", "costmap",
-        "scans", "rasterize", "vectorize"})
+        "scans", "rasterize", "vectorize", "route"})
     void help_ofEveryCommand_rendersWithoutWarnings(String command) {
         Result r = run(command, "--help");
         assertEquals(0, r.code());

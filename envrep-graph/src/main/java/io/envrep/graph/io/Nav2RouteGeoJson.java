@@ -1,0 +1,173 @@
+package io.envrep.graph.io;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import io.envrep.core.grid.WorldPoint;
+import io.envrep.graph.topology.Connection;
+import io.envrep.graph.topology.Place;
+import io.envrep.graph.topology.TopologicalMap;
+import java.io.IOException;
+import java.io.Reader;
+import java.io.Writer;
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import org.jgrapht.Graph;
+
+/**
+ * nav2_route's graph files (nav2_route/graphs/*.geojson): a GeoJSON FeatureCollection whose Point features are
+ * places (property {@code id}, an integer; coordinates {@code [x, y]}) and whose MultiLineString features are
+ * DIRECTED connections (properties {@code startid}, {@code endid}, optional {@code cost}; a missing cost is the
+ * Euclidean length between the two places, nav2's DistanceScorer). Other properties are ignored on reading.
+ */
+public final class Nav2RouteGeoJson {
+
+    private static final ObjectMapper JSON = new ObjectMapper();
+
+    private Nav2RouteGeoJson() {
+    }
+
+    /**
+     * Reads a graph.
+     *
+     * @param in     the GeoJSON text; read, not closed
+     * @param source its name, for messages
+     * @return the directed map
+     * @throws IOException              if reading fails
+     * @throws IllegalArgumentException if the JSON is malformed, a feature lacks its ids, an id repeats or a
+     *                                  connection names an unknown place (the message names the feature index)
+     */
+    public static TopologicalMap read(Reader in, String source) throws IOException {
+        JsonNode root;
+        try {
+            root = JSON.readTree(in);
+        } catch (com.fasterxml.jackson.core.JsonProcessingException e) {
+            throw new IllegalArgumentException(source + ": malformed JSON at line " + e.getLocation().getLineNr()
+                    + ", column " + e.getLocation().getColumnNr() + ": " + e.getOriginalMessage());
+        }
+        JsonNode features = root == null ? null : root.get("features");
+        if (features == null || !features.isArray()) {
+            throw new IllegalArgumentException(source + ": expected a GeoJSON FeatureCollection with 'features'");
+        }
+        TopologicalMap.Builder b = TopologicalMap.directed();
+        Map<Long, WorldPoint> positions = new HashMap<>();
+        List<JsonNode> edges = new ArrayList<>();
+        List<Integer> edgeIndex = new ArrayList<>();
+        for (int i = 0; i < features.size(); i++) {
+            JsonNode f = features.get(i);
+            String type = f.path("geometry").path("type").asText("");
+            JsonNode props = f.path("properties");
+            if (type.equals("Point")) {
+                long id = integer(props, "id", source, i);
+                JsonNode c = f.path("geometry").path("coordinates");
+                if (!c.isArray() || c.size() < 2 || !c.get(0).isNumber() || !c.get(1).isNumber()) {
+                    throw new IllegalArgumentException(source + ": feature " + i + ": a Point needs coordinates [x, y]");
+                }
+                WorldPoint p = new WorldPoint(c.get(0).asDouble(), c.get(1).asDouble());
+                String name = props.path("name").asText("");
+                try {
+                    b.add(new Place(id, name, p));
+                } catch (IllegalArgumentException e) {
+                    throw new IllegalArgumentException(source + ": feature " + i + ": " + e.getMessage());
+                }
+                positions.put(id, p);
+            } else if (type.equals("MultiLineString") || type.equals("LineString")) {
+                edges.add(f);
+                edgeIndex.add(i);
+            }
+        }
+        for (int k = 0; k < edges.size(); k++) {
+            JsonNode props = edges.get(k).path("properties");
+            int i = edgeIndex.get(k);
+            long from = integer(props, "startid", source, i);
+            long to = integer(props, "endid", source, i);
+            WorldPoint a = positions.get(from);
+            WorldPoint c = positions.get(to);
+            if (a == null || c == null) {
+                throw new IllegalArgumentException(source + ": feature " + i + ": connection " + from + " -> " + to
+                        + " names a place that is not in the file");
+            }
+            double cost = props.has("cost") && props.get("cost").isNumber() ? props.get("cost").asDouble()
+                    : Math.hypot(a.x() - c.x(), a.y() - c.y());
+            try {
+                b.connect(from, to, cost);
+            } catch (IllegalArgumentException e) {
+                throw new IllegalArgumentException(source + ": feature " + i + ": " + e.getMessage());
+            }
+        }
+        return b.build();
+    }
+
+    /**
+     * Writes a map as a nav2_route graph: every place a Point, every connection a MultiLineString with its cost
+     * (an undirected connection is written both ways).
+     *
+     * @param map the map
+     * @param out the destination; written, not closed
+     * @throws IOException if writing fails
+     */
+    public static void write(TopologicalMap map, Writer out) throws IOException {
+        Objects.requireNonNull(map, "map");
+        ObjectNode root = JSON.createObjectNode();
+        root.put("type", "FeatureCollection");
+        ArrayNode features = root.putArray("features");
+        List<Place> places = new ArrayList<>(map.places());
+        places.sort((x, y) -> Long.compare(x.id(), y.id()));
+        for (Place p : places) {
+            ObjectNode f = features.addObject();
+            f.put("type", "Feature");
+            ObjectNode props = f.putObject("properties");
+            props.put("id", p.id());
+            props.put("frame", "map");
+            if (!p.name().isEmpty()) {
+                props.put("name", p.name());
+            }
+            ObjectNode geometry = f.putObject("geometry");
+            geometry.put("type", "Point");
+            geometry.putArray("coordinates").add(p.position().x()).add(p.position().y());
+        }
+        Graph<Place, Connection> g = map.graph();
+        long nextId = places.isEmpty() ? 0 : places.get(places.size() - 1).id() + 1;
+        for (Connection c : g.edgeSet()) {
+            Place s = g.getEdgeSource(c);
+            Place t = g.getEdgeTarget(c);
+            nextId = edge(features, nextId, s, t, c.weight());
+            if (!g.getType().isDirected()) {
+                nextId = edge(features, nextId, t, s, c.weight());
+            }
+        }
+        com.fasterxml.jackson.core.JsonGenerator gen = JSON.getFactory().createGenerator(out);
+        gen.disable(com.fasterxml.jackson.core.JsonGenerator.Feature.AUTO_CLOSE_TARGET);
+        JSON.writerWithDefaultPrettyPrinter().writeValue(gen, root);
+        out.flush();
+    }
+
+    private static long edge(ArrayNode features, long id, Place s, Place t, double cost) {
+        ObjectNode f = features.addObject();
+        f.put("type", "Feature");
+        ObjectNode props = f.putObject("properties");
+        props.put("id", id);
+        props.put("startid", s.id());
+        props.put("endid", t.id());
+        props.put("cost", cost);
+        ObjectNode geometry = f.putObject("geometry");
+        geometry.put("type", "MultiLineString");
+        ArrayNode line = geometry.putArray("coordinates").addArray();
+        line.addArray().add(s.position().x()).add(s.position().y());
+        line.addArray().add(t.position().x()).add(t.position().y());
+        return id + 1;
+    }
+
+    private static long integer(JsonNode props, String key, String source, int feature) {
+        JsonNode v = props.get(key);
+        if (v == null || !v.canConvertToLong() || !v.isIntegralNumber()) {
+            throw new IllegalArgumentException(source + ": feature " + feature + ": property '" + key
+                    + "' must be an integer, got " + v);
+        }
+        return v.asLong();
+    }
+}

@@ -1,0 +1,4 @@
+/**
+ * Graph files: nav2_route's GeoJSON graphs, read and written.
+ */
+package io.envrep.graph.io;
