@@ -94,10 +94,19 @@ final class AtomicOutputs {
             }
         } catch (IOException ex) {
             for (Path target : written) {
-                Files.deleteIfExists(target);
+                try {
+                    Files.deleteIfExists(target);
+                } catch (IOException e) {
+                    ex.addSuppressed(e);
+                }
             }
             for (Map.Entry<Path, Path> b : backups.entrySet()) {
-                Files.move(b.getValue(), b.getKey(), StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+                try {
+                    Files.move(b.getValue(), b.getKey(), StandardCopyOption.REPLACE_EXISTING,
+                            StandardCopyOption.ATOMIC_MOVE);
+                } catch (IOException e) {
+                    ex.addSuppressed(e);
+                }
             }
             throw ex;
         }

@@ -84,9 +84,15 @@ final class RasterizeCommand implements Callable<Integer> {
             throw new CliException(CliException.DATA, geometry + ": the geometry's envelope " + env
                     + " is not inside --bounds " + bounds);
         }
-        // whole cells, with a relative 1e-9 of slack so that 30.2 m at 0.05 m is 604 cells, not 605
-        long cols = Math.max(1, (long) Math.ceil((b[2] - b[0]) / resolution - 1e-9));
-        long rows = Math.max(1, (long) Math.ceil((b[3] - b[1]) / resolution - 1e-9));
+        // whole cells, with 1e-9 of a cell of slack so that 30.2 m at 0.05 m is 604 cells, not 605
+        double colsExact = Math.ceil((b[2] - b[0]) / resolution - 1e-9);
+        double rowsExact = Math.ceil((b[3] - b[1]) / resolution - 1e-9);
+        if (Math.max(1, rowsExact) * Math.max(1, colsExact) > GridGeometry.MAX_CELLS) {
+            throw new CliException(CliException.DATA, geometry + ": " + rowsExact + " x " + colsExact + " cells at "
+                    + resolution + " m is more than " + GridGeometry.MAX_CELLS + " cells");
+        }
+        long cols = Math.max(1, (long) colsExact);
+        long rows = Math.max(1, (long) rowsExact);
         if (rows * cols > GridGeometry.MAX_CELLS) {
             throw new CliException(CliException.DATA, geometry + ": " + rows + " x " + cols + " cells at "
                     + resolution + " m is more than " + GridGeometry.MAX_CELLS + " cells");

@@ -65,6 +65,9 @@ public final class GridAccess {
                 throw new IllegalStateException("envrep's grid classes are missing", e);
             }
             f = factory;
+            if (f == null) {
+                throw new IllegalStateException("envrep's grid classes did not register their factory");
+            }
         }
         return f;
     }

@@ -47,10 +47,17 @@ public final class ConfigurationSpace {
         if (!(radiusMeters >= 0) || !Double.isFinite(radiusMeters)) {
             throw new IllegalArgumentException("radius must be finite and >= 0 m, got " + radiusMeters);
         }
-        // a buffer arc of QUADRANT_SEGMENTS per quarter has chords of angle pi / (2 q); their midpoints lie at
-        // r cos(pi / (4 q)) from the centre, so dividing by that cosine makes the polygon contain the true arc
-        double circumscribed = radiusMeters / Math.cos(Math.PI / (4.0 * QUADRANT_SEGMENTS));
-        return obstacles.buffer(circumscribed, QUADRANT_SEGMENTS);
+        if (radiusMeters == 0) {
+            return obstacles.copy();
+        }
+        // JTS approximates each arc by chords of at most 1.5 quanta (it rounds the segment count per corner), a
+        // quantum being pi / (2 q); a chord of angle a has its midpoint at r cos(a / 2) from the centre, so dividing
+        // by cos(3 pi / (8 q)) makes every chord lie outside the true arc. Input simplification is switched off.
+        double circumscribed = radiusMeters / Math.cos(3 * Math.PI / (8.0 * QUADRANT_SEGMENTS));
+        org.locationtech.jts.operation.buffer.BufferParameters params =
+                new org.locationtech.jts.operation.buffer.BufferParameters(QUADRANT_SEGMENTS);
+        params.setSimplifyFactor(0);
+        return org.locationtech.jts.operation.buffer.BufferOp.bufferOp(obstacles, circumscribed, params);
     }
 
     /**
@@ -69,8 +76,14 @@ public final class ConfigurationSpace {
         if (!Double.isFinite(headingRadians)) {
             throw new IllegalArgumentException("heading must be finite, got " + headingRadians);
         }
-        if (!footprint.isValid() || footprint.isEmpty()) {
-            throw new IllegalArgumentException("footprint must be a valid, non-empty polygon, got " + footprint);
+        if (!footprint.isValid() || footprint.isEmpty() || footprint.getNumInteriorRing() > 0) {
+            throw new IllegalArgumentException("footprint must be a valid, non-empty polygon without holes, got "
+                    + footprint);
+        }
+        for (Coordinate c : obstacles.getCoordinates()) {
+            if (!Double.isFinite(c.x) || !Double.isFinite(c.y)) {
+                throw new IllegalArgumentException("obstacle coordinates must be finite, got " + c);
+            }
         }
         GeometryFactory f = obstacles.getFactory();
         double cos = Math.cos(headingRadians);

@@ -43,24 +43,19 @@ public final class GeometryFiles {
     public static Geometry read(Path path, boolean repair) throws IOException {
         String text = Files.readString(path, StandardCharsets.UTF_8);
         String name = path.getFileName().toString().toLowerCase(Locale.ROOT);
+        boolean wkt = name.endsWith(".wkt");
+        if (!wkt && !name.endsWith(".geojson") && !name.endsWith(".json")) {
+            throw new IllegalArgumentException(path + ": unknown geometry format; expected .wkt or .geojson");
+        }
+        String format = wkt ? "WKT" : "GeoJSON";
         Geometry g;
         try {
-            if (name.endsWith(".wkt")) {
-                g = new WKTReader(new GeometryFactory()).read(text);
-            } else if (name.endsWith(".geojson") || name.endsWith(".json")) {
-                g = new GeoJsonReader(new GeometryFactory()).read(text);
-            } else {
-                throw new IllegalArgumentException(path + ": unknown geometry format; expected .wkt or .geojson");
-            }
+            g = wkt ? new WKTReader(new GeometryFactory()).read(text) : new GeoJsonReader(new GeometryFactory()).read(text);
         } catch (ParseException e) {
-            throw new IllegalArgumentException(path + ": malformed " + (name.endsWith(".wkt") ? "WKT" : "GeoJSON")
-                    + ": " + e.getMessage().replace('\n', ' '));
+            throw new IllegalArgumentException(path + ": malformed " + format + ": " + e.getMessage().replace('\n', ' '));
         } catch (RuntimeException e) {
-            if (e instanceof IllegalArgumentException) {
-                throw e;
-            }
-            // the GeoJSON reader throws class-cast and similar exceptions on JSON of the wrong shape
-            throw new IllegalArgumentException(path + ": malformed GeoJSON: " + e);
+            // the readers throw illegal-argument, class-cast and similar exceptions on text of the wrong shape
+            throw new IllegalArgumentException(path + ": malformed " + format + ": " + e.getMessage());
         }
         return check(g, path.toString(), repair);
     }
@@ -87,7 +82,12 @@ public final class GeometryFiles {
         IsValidOp valid = new IsValidOp(g);
         if (!valid.isValid()) {
             if (repair) {
-                return GeometryFixer.fix(g);
+                Geometry fixed = GeometryFixer.fix(g);
+                if (fixed.isEmpty() || fixed.getDimension() < g.getDimension()) {
+                    throw new IllegalArgumentException(source + ": invalid geometry that repair collapses to "
+                            + (fixed.isEmpty() ? "nothing" : fixed.getGeometryType()));
+                }
+                return fixed;
             }
             TopologyValidationError e = valid.getValidationError();
             throw new IllegalArgumentException(source + ": invalid geometry: " + e.getMessage() + " at ("

@@ -166,7 +166,7 @@ public final class PolygonRasterizer {
             return;
         }
         // ALL: CENTER cells away from the boundary are inside; next to it, test the closed square exactly
-        Geometry union = geometry.getFactory().buildGeometry(new ArrayList<Geometry>(polygons));
+        Geometry union = org.locationtech.jts.operation.union.UnaryUnionOp.union(new ArrayList<Geometry>(polygons));
         PreparedGeometry prepared = PreparedGeometryFactory.prepare(union);
         int cols = g.cols();
         for (int r = 0; r < g.rows(); r++) {

@@ -50,31 +50,52 @@ public final class GeometricMap {
      */
     public static GeometricMap of(Geometry obstacles) {
         Objects.requireNonNull(obstacles, "obstacles");
+        List<Geometry> areas = new ArrayList<>();
+        List<LineString> lines = new ArrayList<>();
+        collect(obstacles, areas, lines);
         List<LineSegment> segments = new ArrayList<>();
         List<Geometry> polygons = new ArrayList<>();
-        for (int i = 0; i < obstacles.getNumGeometries(); i++) {
-            Geometry part = obstacles.getGeometryN(i);
-            if (part.isEmpty()) {
-                continue;
+        if (!areas.isEmpty()) {
+            // overlapping or touching polygons: their union's boundary is the obstacle boundary
+            Geometry union = org.locationtech.jts.operation.union.UnaryUnionOp.union(areas);
+            polygons.add(union);
+            Geometry boundary = union.getBoundary();
+            for (int k = 0; k < boundary.getNumGeometries(); k++) {
+                addSegments((LineString) boundary.getGeometryN(k), segments);
             }
-            if (part instanceof Polygonal) {
-                polygons.add(part);
-                Geometry boundary = part.getBoundary();
-                for (int k = 0; k < boundary.getNumGeometries(); k++) {
-                    addSegments((LineString) boundary.getGeometryN(k), segments);
-                }
-            } else if (part instanceof LineString) {
-                addSegments((LineString) part, segments);
-            } else {
-                throw new IllegalArgumentException("obstacles must be polygons or lines, got "
-                        + part.getGeometryType());
-            }
+        }
+        for (LineString line : lines) {
+            addSegments(line, segments);
         }
         if (segments.isEmpty()) {
             throw new IllegalArgumentException("obstacles must have at least one segment, got "
                     + obstacles.getGeometryType() + (obstacles.isEmpty() ? " EMPTY" : ""));
         }
         return new GeometricMap(segments, polygons);
+    }
+
+    private static void collect(Geometry g, List<Geometry> areas, List<LineString> lines) {
+        for (int i = 0; i < g.getNumGeometries(); i++) {
+            Geometry part = g.getGeometryN(i);
+            if (part.isEmpty()) {
+                continue;
+            }
+            if (part instanceof Polygonal) {
+                for (org.locationtech.jts.geom.Coordinate c : part.getCoordinates()) {
+                    if (!Double.isFinite(c.x) || !Double.isFinite(c.y)) {
+                        throw new IllegalArgumentException("obstacle coordinates must be finite, got " + c);
+                    }
+                }
+                areas.add(part);
+            } else if (part instanceof LineString) {
+                lines.add((LineString) part);
+            } else if (part instanceof org.locationtech.jts.geom.GeometryCollection) {
+                collect(part, areas, lines);
+            } else {
+                throw new IllegalArgumentException("obstacles must be polygons or lines, got "
+                        + part.getGeometryType());
+            }
+        }
     }
 
     private static void addSegments(LineString line, List<LineSegment> out) {
@@ -194,6 +215,9 @@ public final class GeometricMap {
      * @return the segment, or empty when all are farther
      */
     public Optional<LineSegment> nearestSegmentWithin(Coordinate p, double maxDistance) {
+        if (!(maxDistance >= 0)) {
+            throw new IllegalArgumentException("maxDistance must be >= 0 m, got " + maxDistance);
+        }
         LineSegment s = nearestSegment(p);
         return SegmentDistances.distance(p, s.p0, s.p1) <= maxDistance ? Optional.of(s) : Optional.empty();
     }

@@ -69,7 +69,7 @@ class ConfigurationSpaceTest {
         Geometry obstacles = star(random, 0, 0, 2);
         double r = 0.5;
         Geometry cspace = ConfigurationSpace.disc(obstacles, r);
-        double outer = r / Math.cos(Math.PI / 64);
+        double outer = r / Math.cos(3 * Math.PI / 128);
         for (int i = 0; i < 5000; i++) {
             Point p = F.createPoint(new Coordinate(random.nextDouble() * 7 - 3.5, random.nextDouble() * 7 - 3.5));
             double d = obstacles.distance(p);
@@ -80,5 +80,6 @@ class ConfigurationSpaceTest {
             }
         }
         assertThrows(IllegalArgumentException.class, () -> ConfigurationSpace.disc(obstacles, -1));
+        assertTrue(ConfigurationSpace.disc(obstacles, 0).equalsExact(obstacles), "radius 0 keeps the obstacles");
     }
 }

@@ -157,6 +157,18 @@ class SegmentDistancesTest {
         assertTrue(bounded > 5000, "cells checked against the bound: " + bounded);
     }
 
+    /** Overlapping polygons: distances are to the boundary of their union, not to the hidden inner edges. */
+    @Test
+    void geometricMap_overlappingPolygons_measureToTheUnionsBoundary() {
+        Polygon a = F.createPolygon(new Coordinate[] {new Coordinate(0, 0), new Coordinate(4, 0), new Coordinate(4, 4),
+            new Coordinate(0, 4), new Coordinate(0, 0)});
+        Polygon b = F.createPolygon(new Coordinate[] {new Coordinate(2, 0), new Coordinate(6, 0), new Coordinate(6, 4),
+            new Coordinate(2, 4), new Coordinate(2, 0)});
+        GeometricMap map = GeometricMap.of(F.createMultiPolygon(new Polygon[] {a, b}));
+        assertEquals(-2.0, map.signedDistance(new Coordinate(3.9, 2)), 1e-12);
+        assertEquals(1.0, map.signedDistance(new Coordinate(7, 2)), 1e-12);
+    }
+
     @Test
     void geometricMap_withoutSegments_isRefused() {
         assertThrows(IllegalArgumentException.class, () -> GeometricMap.of(F.createPolygon()));

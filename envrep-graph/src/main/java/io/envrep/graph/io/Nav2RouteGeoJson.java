@@ -67,9 +67,10 @@ public final class Nav2RouteGeoJson {
                 if (!c.isArray() || c.size() < 2 || !c.get(0).isNumber() || !c.get(1).isNumber()) {
                     throw new IllegalArgumentException(source + ": feature " + i + ": a Point needs coordinates [x, y]");
                 }
-                WorldPoint p = new WorldPoint(c.get(0).asDouble(), c.get(1).asDouble());
                 String name = props.path("name").asText("");
+                WorldPoint p;
                 try {
+                    p = new WorldPoint(c.get(0).asDouble(), c.get(1).asDouble());
                     b.add(new Place(id, name, p));
                 } catch (IllegalArgumentException e) {
                     throw new IllegalArgumentException(source + ": feature " + i + ": " + e.getMessage());
@@ -91,8 +92,12 @@ public final class Nav2RouteGeoJson {
                 throw new IllegalArgumentException(source + ": feature " + i + ": connection " + from + " -> " + to
                         + " names a place that is not in the file");
             }
-            double cost = props.has("cost") && props.get("cost").isNumber() ? props.get("cost").asDouble()
-                    : Math.hypot(a.x() - c.x(), a.y() - c.y());
+            JsonNode costNode = props.get("cost");
+            if (costNode != null && !costNode.isNumber()) {
+                throw new IllegalArgumentException(source + ": feature " + i + ": property 'cost' must be a number, got "
+                        + costNode);
+            }
+            double cost = costNode != null ? costNode.asDouble() : Math.hypot(a.x() - c.x(), a.y() - c.y());
             try {
                 b.connect(from, to, cost);
             } catch (IllegalArgumentException e) {

@@ -39,7 +39,7 @@ public final class TopologicalMap {
             Place a = graph.getEdgeSource(c);
             Place b = graph.getEdgeTarget(c);
             double length = Math.hypot(a.position().x() - b.position().x(), a.position().y() - b.position().y());
-            admissible &= c.weight() >= length;
+            admissible &= c.weight() >= length * (1 - 1e-12);
         }
         this.euclideanAdmissible = admissible;
     }
@@ -172,13 +172,7 @@ public final class TopologicalMap {
      * @throws IllegalArgumentException if either id is not a place of this map
      */
     public Route route(long fromId, long toId) {
-        Place from = place(fromId);
-        Place to = place(toId);
-        GraphPath<Place, Connection> path = new DijkstraShortestPath<>(graph).getPath(from, to);
-        if (path == null) {
-            return Route.none();
-        }
-        return new Route(true, path.getVertexList(), path.getWeight());
+        return route(fromId, toId, Algorithm.DIJKSTRA);
     }
 
     /**

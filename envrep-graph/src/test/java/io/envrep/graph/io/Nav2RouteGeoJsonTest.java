@@ -65,6 +65,9 @@ class Nav2RouteGeoJsonTest {
         IllegalArgumentException negative = assertThrows(IllegalArgumentException.class, () -> Nav2RouteGeoJson.read(
                 new StringReader(GRAPH.replace("\"cost\": 2.5", "\"cost\": -1")), "g.geojson"));
         assertTrue(negative.getMessage().contains("connection weight must be finite and >= 0"), negative.getMessage());
+        IllegalArgumentException textCost = assertThrows(IllegalArgumentException.class, () -> Nav2RouteGeoJson.read(
+                new StringReader(GRAPH.replace("\"cost\": 2.5", "\"cost\": \"cheap\"")), "g.geojson"));
+        assertTrue(textCost.getMessage().contains("property 'cost' must be a number"), textCost.getMessage());
         IllegalArgumentException malformed = assertThrows(IllegalArgumentException.class, () -> Nav2RouteGeoJson.read(
                 new StringReader("{\"features\": [,]}"), "g.geojson"));
         assertTrue(malformed.getMessage().startsWith("g.geojson: malformed JSON at line 1"), malformed.getMessage());
