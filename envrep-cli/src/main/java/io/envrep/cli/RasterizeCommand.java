@@ -91,13 +91,9 @@ final class RasterizeCommand implements Callable<Integer> {
             throw new CliException(CliException.DATA, geometry + ": " + rowsExact + " x " + colsExact + " cells at "
                     + resolution + " m is more than " + GridGeometry.MAX_CELLS + " cells");
         }
-        long cols = Math.max(1, (long) colsExact);
-        long rows = Math.max(1, (long) rowsExact);
-        if (rows * cols > GridGeometry.MAX_CELLS) {
-            throw new CliException(CliException.DATA, geometry + ": " + rows + " x " + cols + " cells at "
-                    + resolution + " m is more than " + GridGeometry.MAX_CELLS + " cells");
-        }
-        GridGeometry frame = new GridGeometry((int) rows, (int) cols, resolution, Pose2D.ofPosition(b[0], b[1]));
+        int cols = (int) Math.max(1, colsExact);
+        int rows = (int) Math.max(1, rowsExact);
+        GridGeometry frame = new GridGeometry(rows, cols, resolution, Pose2D.ofPosition(b[0], b[1]));
         OccupancyGrid grid = PolygonRasterizer.of(new PolygonRasterizer.Options(rule, CenterArithmetic.STANDARD))
                 .apply(g, frame);
         AtomicOutputs outputs = new AtomicOutputs();

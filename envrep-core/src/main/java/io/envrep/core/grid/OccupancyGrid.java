@@ -67,8 +67,8 @@ public final class OccupancyGrid {
     }
 
     private static void requireValidCodes(byte[] codes) {
-        // DESIGN NOTE: a branch-free OR over the array first (the JIT vectorises it); the per-cell search for the
-        // offending index runs only when that finds a bad code.
+        // A branch-free OR over the array first; the per-cell search for the offending index runs only when that
+        // finds a bad code.
         // Valid signed codes are -1, 0, 1, i.e. x = code + 1 in {0, 1, 2}: no bit above bit 1, and not both low bits.
         int bad = 0;
         for (byte b : codes) {

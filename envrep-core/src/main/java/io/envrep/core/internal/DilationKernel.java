@@ -12,8 +12,9 @@ import java.nio.ByteOrder;
  * <p>Rows are bit-packed, 64 cells per {@code long}. Each row is dilated horizontally once for every distinct
  * half-width (shift-or doubling, O(log w) word operations), and each output row is the OR of the
  * {@code 2R + 1} horizontally dilated rows around it, at the half-width of their offset. Packing reads 8 cells per
- * long with a multiply gather; unpacking copies whole words of untouched cells. About {@code (2R + 1 + 5 k) / 64}
- * word operations per cell for k distinct half-widths; one bit per cell per distinct half-width of scratch.
+ * long with a multiply gather; unpacking copies whole words of untouched cells. By operation count (not a
+ * measurement), about {@code (2R + 1 + 5 k) / 64} word operations per cell for k distinct half-widths; one bit per
+ * cell per distinct half-width of scratch.
  */
 public final class DilationKernel {
 

@@ -94,27 +94,17 @@ public final class DistanceKernels {
             ForkJoinPool pool) {
         final int none = rows;
         if (pool == null) {
-            // DESIGN NOTE: sequentially, each row's envelope runs right after the bottom-up column step of that
-            // row, while it is in cache: two passes over the output instead of three.
-            downward(codes, rows, cols, seed, out, 0, cols, none);
-            if (!anyColumnHasSeed(out, (rows - 1) * cols, cols, none)) {
+            RowScratch scratch = new RowScratch(cols);
+            boolean seeded = fusedBottomUp(codes, rows, cols, seed, out, none, (lower, upper) -> {
+                for (int r = upper; r >= lower; r--) {
+                    euclideanRow(codes, rows, cols, seed, out, features, r, scratch);
+                }
+            });
+            if (!seeded) {
                 java.util.Arrays.fill(out, NO_SEED);
                 if (features != null) {
                     java.util.Arrays.fill(features, -1);
                 }
-                return;
-            }
-            RowScratch scratch = new RowScratch(cols);
-            int[] vertical = new int[cols];
-            for (int r = rows - 1; r >= 0; r--) {
-                int offset = r * cols;
-                if (r < rows - 1) {
-                    for (int c = 0; c < cols; c++) {
-                        out[offset + c] = Math.min(out[offset + c], vertical[c] + 1);
-                    }
-                }
-                System.arraycopy(out, offset, vertical, 0, cols);
-                euclideanRow(codes, rows, cols, seed, out, features, r, scratch);
             }
             return;
         }
@@ -193,6 +183,43 @@ public final class DistanceKernels {
                     + " cells is too large for exact border distances in an int: (2 rows)^2 + (2 cols + 1)^2 must be"
                     + " <= " + Integer.MAX_VALUE + ", got " + (r * r + c * c));
         }
+    }
+
+    /** The row pass of one or two adjacent rows ({@code lower == upper} for one). */
+    @FunctionalInterface
+    private interface RowPair {
+        void run(int lower, int upper);
+    }
+
+    /**
+     * The sequential column pass fused with a row pass. DESIGN NOTE: after the top-down half, rows are finished
+     * bottom up two at a time: their bottom-up column steps (from a copy of the row below, since the row pass
+     * overwrites it), then the row pass on both while they are in cache; two passes over the output instead of
+     * three, and the pair lets a row pass interleave two independent rows.
+     *
+     * @return false if the grid has no seed (nothing is done then; the caller fills "no seed")
+     */
+    private static boolean fusedBottomUp(byte[] codes, int rows, int cols, boolean[] seed, int[] out, int none,
+            RowPair pass) {
+        downward(codes, rows, cols, seed, out, 0, cols, none);
+        if (!anyColumnHasSeed(out, (rows - 1) * cols, cols, none)) {
+            return false;
+        }
+        int[] vertical = new int[cols];
+        for (int upper = rows - 1; upper >= 0; upper -= 2) {
+            int lower = Math.max(upper - 1, 0);
+            for (int r = upper; r >= lower; r--) {
+                int offset = r * cols;
+                if (r < rows - 1) {
+                    for (int c = 0; c < cols; c++) {
+                        out[offset + c] = Math.min(out[offset + c], vertical[c] + 1);
+                    }
+                }
+                System.arraycopy(out, offset, vertical, 0, cols);
+            }
+            pass.run(lower, upper);
+        }
+        return true;
     }
 
     /** Columns per band of the parallel column pass. */
@@ -435,30 +462,15 @@ public final class DistanceKernels {
         // a column without a seed must not look near: "far" exceeds every real L1 distance
         final int far = rows + cols;
         if (pool == null) {
-            // sequentially, fused as in squaredEuclidean: each row swept right after its bottom-up column step
-            downward(codes, rows, cols, seed, out, 0, cols, far);
-            if (!anyColumnHasSeed(out, (rows - 1) * cols, cols, far)) {
-                java.util.Arrays.fill(out, NO_SEED);
-                return;
-            }
-            int[] vertical = new int[cols];
-            // rows in pairs, bottom up: both rows' bottom-up column steps, then both sweeps interleaved
-            for (int r = rows - 1; r >= 0; r -= 2) {
-                int lower = Math.max(r - 1, 0);
-                for (int rr = r; rr >= lower; rr--) {
-                    int offset = rr * cols;
-                    if (rr < rows - 1) {
-                        for (int c = 0; c < cols; c++) {
-                            out[offset + c] = Math.min(out[offset + c], vertical[c] + 1);
-                        }
-                    }
-                    System.arraycopy(out, offset, vertical, 0, cols);
-                }
-                if (lower < r) {
-                    manhattanRowPair(out, lower * cols, r * cols, cols, far);
+            boolean seeded = fusedBottomUp(codes, rows, cols, seed, out, far, (lower, upper) -> {
+                if (lower < upper) {
+                    manhattanRowPair(out, lower * cols, upper * cols, cols, far);
                 } else {
-                    manhattanRow(out, r * cols, cols, far);
+                    manhattanRow(out, upper * cols, cols, far);
                 }
+            });
+            if (!seeded) {
+                java.util.Arrays.fill(out, NO_SEED);
             }
             return;
         }

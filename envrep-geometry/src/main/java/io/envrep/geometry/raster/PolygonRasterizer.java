@@ -21,7 +21,8 @@ import org.locationtech.jts.geom.Polygon;
  * Rasterises polygonal JTS geometry (a {@link Polygon}, a {@code MultiPolygon}, or a collection of them) into an
  * occupancy grid: the cells selected by the {@link RasterRule} become {@link CellState#OCCUPIED}.
  *
- * <p>Coordinates are world coordinates in metres. With a zero-yaw origin the rule is evaluated in world
+ * <p>{@link RasterRule#ANY} also takes line strings (the cells they pass through). Coordinates are world
+ * coordinates in metres. With a zero-yaw origin the rule is evaluated in world
  * coordinates; with a rotated origin the rings are first rotated into the grid frame. Rings are used in the order
  * given (nothing is normalised), as the seed does. Scanline: O(rows * (edges + log edges) + filled cells), no
  * per-cell point-in-polygon test.
@@ -122,6 +123,7 @@ public final class PolygonRasterizer {
         byte occupied = (byte) CellState.OCCUPIED.code();
         byte[] codes = builder.codesView();
         byte[] center = options.rule() == RasterRule.ALL ? new byte[codes.length] : codes;
+        List<double[]> outlines = new ArrayList<>();
         for (Polygon p : polygons) {
             double[][] rings = new double[1 + p.getNumInteriorRing()][];
             rings[0] = ringCoordinates(p.getExteriorRing(), g);
@@ -129,27 +131,21 @@ public final class PolygonRasterizer {
                 rings[h + 1] = ringCoordinates(p.getInteriorRingN(h), g);
             }
             ScanlineKernel.fillCenters(rings, g.rows(), g.cols(), xs, ys, center, occupied);
+            outlines.addAll(List.of(rings));
         }
         if (options.rule() == RasterRule.CENTER) {
             return;
         }
         // the cells the boundaries (and lines) pass through, by the exact traversal in grid units
         boolean[] boundary = new boolean[codes.length];
-        List<LineString> outlines = new ArrayList<>(lines);
-        for (Polygon p : polygons) {
-            outlines.add(p.getExteriorRing());
-            for (int h = 0; h < p.getNumInteriorRing(); h++) {
-                outlines.add(p.getInteriorRingN(h));
-            }
+        for (LineString line : lines) {
+            outlines.add(ringCoordinates(line, g));
         }
-        for (LineString line : outlines) {
-            double[] xy = ringCoordinates(line, g);
-            double sx = yaw == 0.0 ? g.origin().x() : 0.0;
-            double sy = yaw == 0.0 ? g.origin().y() : 0.0;
-            double res = g.resolution();
+        double res = g.resolution();
+        for (double[] xy : outlines) {
             for (int i = 0; i + 3 < xy.length; i += 2) {
-                RayTracer.traverse((xy[i] - sx) / res, (xy[i + 1] - sy) / res, (xy[i + 2] - sx) / res,
-                        (xy[i + 3] - sy) / res, RayTracer.Traversal.EXACT, (row, col) -> {
+                RayTracer.traverse((xy[i] - ox) / res, (xy[i + 1] - oy) / res, (xy[i + 2] - ox) / res,
+                        (xy[i + 3] - oy) / res, RayTracer.Traversal.EXACT, (row, col) -> {
                             if (g.contains(row, col)) {
                                 boundary[row * g.cols() + col] = true;
                             }
