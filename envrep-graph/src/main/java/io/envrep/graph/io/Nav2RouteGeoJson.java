@@ -22,7 +22,9 @@ import org.jgrapht.Graph;
  * nav2_route's graph files (nav2_route/graphs/*.geojson): a GeoJSON FeatureCollection whose Point features are
  * places (property {@code id}, an integer; coordinates {@code [x, y]}) and whose MultiLineString features are
  * DIRECTED connections (properties {@code startid}, {@code endid}, optional {@code cost}; a missing cost is the
- * Euclidean length between the two places, nav2's DistanceScorer). Other properties are ignored on reading.
+ * Euclidean length between the two places, nav2's DistanceScorer). A connection's line coordinates become its
+ * polyline (nav2's own files have two points per line; envrep's roadmaps write the whole path). envrep adds an
+ * optional {@code clearance} property in metres to places and connections; other properties are ignored.
  */
 public final class Nav2RouteGeoJson {
 
@@ -71,7 +73,7 @@ public final class Nav2RouteGeoJson {
                 WorldPoint p;
                 try {
                     p = new WorldPoint(c.get(0).asDouble(), c.get(1).asDouble());
-                    b.add(new Place(id, name, p));
+                    b.add(new Place(id, name, p, optionalNumber(props, "clearance", source, i)));
                 } catch (IllegalArgumentException e) {
                     throw new IllegalArgumentException(source + ": feature " + i + ": " + e.getMessage());
                 }
@@ -99,7 +101,8 @@ public final class Nav2RouteGeoJson {
             }
             double cost = costNode != null ? costNode.asDouble() : Math.hypot(a.x() - c.x(), a.y() - c.y());
             try {
-                b.connect(from, to, cost);
+                b.connect(from, to, cost, polyline(edges.get(k).path("geometry"), source, i),
+                        optionalNumber(props, "clearance", source, i));
             } catch (IllegalArgumentException e) {
                 throw new IllegalArgumentException(source + ": feature " + i + ": " + e.getMessage());
             }
@@ -128,6 +131,9 @@ public final class Nav2RouteGeoJson {
             ObjectNode props = f.putObject("properties");
             props.put("id", p.id());
             props.put("frame", "map");
+            if (!Double.isNaN(p.clearanceMeters())) {
+                props.put("clearance", p.clearanceMeters());
+            }
             if (!p.name().isEmpty()) {
                 props.put("name", p.name());
             }
@@ -140,9 +146,9 @@ public final class Nav2RouteGeoJson {
         for (Connection c : g.edgeSet()) {
             Place s = g.getEdgeSource(c);
             Place t = g.getEdgeTarget(c);
-            nextId = edge(features, nextId, s, t, c.weight());
+            nextId = edge(features, nextId, s, t, c, false);
             if (!g.getType().isDirected()) {
-                nextId = edge(features, nextId, t, s, c.weight());
+                nextId = edge(features, nextId, t, s, c, true);
             }
         }
         com.fasterxml.jackson.core.JsonGenerator gen = JSON.getFactory().createGenerator(out);
@@ -151,19 +157,58 @@ public final class Nav2RouteGeoJson {
         out.flush();
     }
 
-    private static long edge(ArrayNode features, long id, Place s, Place t, double cost) {
+    private static List<WorldPoint> polyline(JsonNode geometry, String source, int feature) {
+        JsonNode c = geometry.path("coordinates");
+        List<JsonNode> lines = new ArrayList<>();
+        if (geometry.path("type").asText().equals("LineString")) {
+            lines.add(c);
+        } else {
+            c.forEach(lines::add);
+        }
+        List<WorldPoint> points = new ArrayList<>();
+        for (JsonNode line : lines) {
+            for (JsonNode q : line) {
+                if (!q.isArray() || q.size() < 2 || !q.get(0).isNumber() || !q.get(1).isNumber()) {
+                    throw new IllegalArgumentException(source + ": feature " + feature
+                            + ": line coordinates must be [x, y] pairs, got " + q);
+                }
+                points.add(new WorldPoint(q.get(0).asDouble(), q.get(1).asDouble()));
+            }
+        }
+        return points;
+    }
+
+    private static double optionalNumber(JsonNode props, String key, String source, int feature) {
+        JsonNode v = props.get(key);
+        if (v == null || v.isNull()) {
+            return Double.NaN;
+        }
+        if (!v.isNumber()) {
+            throw new IllegalArgumentException(source + ": feature " + feature + ": property '" + key
+                    + "' must be a number, got " + v);
+        }
+        return v.asDouble();
+    }
+
+    private static long edge(ArrayNode features, long id, Place s, Place t, Connection c, boolean reversed) {
         ObjectNode f = features.addObject();
         f.put("type", "Feature");
         ObjectNode props = f.putObject("properties");
         props.put("id", id);
         props.put("startid", s.id());
         props.put("endid", t.id());
-        props.put("cost", cost);
+        props.put("cost", c.weight());
+        if (!Double.isNaN(c.clearanceMeters())) {
+            props.put("clearance", c.clearanceMeters());
+        }
         ObjectNode geometry = f.putObject("geometry");
         geometry.put("type", "MultiLineString");
         ArrayNode line = geometry.putArray("coordinates").addArray();
-        line.addArray().add(s.position().x()).add(s.position().y());
-        line.addArray().add(t.position().x()).add(t.position().y());
+        List<WorldPoint> points = c.polyline();
+        for (int k = 0; k < points.size(); k++) {
+            WorldPoint q = points.get(reversed ? points.size() - 1 - k : k);
+            line.addArray().add(q.x()).add(q.y());
+        }
         return id + 1;
     }
 

@@ -1,19 +1,27 @@
 package io.envrep.graph.topology;
 
+import io.envrep.core.grid.WorldPoint;
+import java.util.ArrayList;
 import java.util.HashMap;
+import java.util.List;
 import java.util.Map;
 import java.util.Objects;
 import org.jgrapht.Graph;
 import org.jgrapht.GraphPath;
 import org.jgrapht.alg.shortestpath.DijkstraShortestPath;
 import org.jgrapht.graph.AsUnmodifiableGraph;
-import org.jgrapht.graph.DefaultDirectedWeightedGraph;
-import org.jgrapht.graph.SimpleWeightedGraph;
+import org.jgrapht.alg.shortestpath.ContractionHierarchyBidirectionalDijkstra;
+import org.jgrapht.alg.shortestpath.ContractionHierarchyPrecomputation;
+import org.jgrapht.alg.shortestpath.ContractionHierarchyPrecomputation.ContractionHierarchy;
+import org.jgrapht.graph.DirectedWeightedMultigraph;
+import org.jgrapht.graph.WeightedMultigraph;
+import org.jgrapht.util.ConcurrencyUtil;
 
 /**
  * A topological map (seed section 6): places joined by connections with non-negative weights, directed or
- * undirected, built with a {@link Builder}. Immutable once built; {@link #graph()} is a read-only JGraphT view on
- * which any JGraphT algorithm runs.
+ * undirected, built with a {@link Builder}. Two places may be joined by several connections (two corridors around
+ * a pillar); a place is never joined to itself. Immutable once built and safe to query from many threads;
+ * {@link #graph()} is a read-only JGraphT view on which any JGraphT algorithm runs.
  */
 public final class TopologicalMap {
 
@@ -24,12 +32,18 @@ public final class TopologicalMap {
         /** A* with the Euclidean distance between place positions as heuristic (needs admissible weights). */
         A_STAR,
         /** Dijkstra from both ends at once. */
-        BIDIRECTIONAL_DIJKSTRA
+        BIDIRECTIONAL_DIJKSTRA,
+        /**
+         * Bidirectional Dijkstra on a contraction hierarchy (JGraphT's), for large maps queried often: the
+         * hierarchy is computed on the first such query (about O(V log V) for road-like graphs) and kept.
+         */
+        CONTRACTION_HIERARCHY
     }
 
     private final Graph<Place, Connection> graph;
     private final Map<Long, Place> placesById;
     private final boolean euclideanAdmissible;
+    private volatile ContractionHierarchy<Place, Connection> hierarchy;
 
     private TopologicalMap(Graph<Place, Connection> graph, Map<Long, Place> placesById) {
         this.graph = new AsUnmodifiableGraph<>(graph);
@@ -81,11 +95,38 @@ public final class TopologicalMap {
             case BIDIRECTIONAL_DIJKSTRA:
                 alg = new org.jgrapht.alg.shortestpath.BidirectionalDijkstraShortestPath<>(graph);
                 break;
+            case CONTRACTION_HIERARCHY:
+                if (from.equals(to)) {
+                    return new Route(true, List.of(from), 0);
+                }
+                alg = new ContractionHierarchyBidirectionalDijkstra<>(hierarchy());
+                break;
             default:
                 alg = new DijkstraShortestPath<>(graph);
         }
         GraphPath<Place, Connection> path = alg.getPath(from, to);
         return path == null ? Route.none() : new Route(true, path.getVertexList(), path.getWeight());
+    }
+
+    private ContractionHierarchy<Place, Connection> hierarchy() {
+        ContractionHierarchy<Place, Connection> h = hierarchy;
+        if (h == null) {
+            synchronized (this) {
+                h = hierarchy;
+                if (h == null) {
+                    java.util.concurrent.ThreadPoolExecutor pool = ConcurrencyUtil.createThreadPoolExecutor(1);
+                    try {
+                        // A fixed seed: the contraction order, hence the hierarchy, is the same on every run.
+                        h = new ContractionHierarchyPrecomputation<>(graph, () -> new java.util.Random(42), pool)
+                                .computeContractionHierarchy();
+                    } finally {
+                        pool.shutdownNow();
+                    }
+                    hierarchy = h;
+                }
+            }
+        }
+        return h;
     }
 
     /**
@@ -183,8 +224,7 @@ public final class TopologicalMap {
         private final Map<Long, Place> placesById = new HashMap<>();
 
         private Builder(boolean directed) {
-            this.graph = directed ? new DefaultDirectedWeightedGraph<>(null, null)
-                    : new SimpleWeightedGraph<>(null, null);
+            this.graph = newGraph(directed);
         }
 
         /**
@@ -204,19 +244,41 @@ public final class TopologicalMap {
         }
 
         /**
-         * Connects two places (from → to in a directed map).
+         * Connects two places (from → to in a directed map) by the straight segment between them.
          *
          * @param fromId id of the first place
          * @param toId   id of the second place
          * @param weight the weight, finite and {@code >= 0}
          * @return this builder
-         * @throws IllegalArgumentException if an id is unknown, the weight is negative or not finite, the two ids
-         *                                  are equal, or the two places are already connected
+         * @throws IllegalArgumentException if an id is unknown, the weight is negative or not finite, or the two
+         *                                  ids are equal
          */
         public Builder connect(long fromId, long toId, double weight) {
+            return connect(fromId, toId, weight, List.of(), Double.NaN);
+        }
+
+        /**
+         * Connects two places along a world polyline, with its minimum clearance. The connection's polyline runs
+         * from the first place's position through the given points to the second place's position; an end point
+         * that equals a position is not repeated. Places may be joined by several connections.
+         *
+         * @param fromId          id of the first place
+         * @param toId            id of the second place
+         * @param weight          the weight, finite and {@code >= 0}
+         * @param via             the points between the two places (may be empty, or include either position)
+         * @param clearanceMeters the minimum clearance along the connection in metres, or NaN when unknown
+         * @return this builder
+         * @throws IllegalArgumentException if an id is unknown, the weight is negative or not finite, the two ids
+         *                                  are equal, a point is not finite or the clearance is negative
+         */
+        public Builder connect(long fromId, long toId, double weight, List<WorldPoint> via, double clearanceMeters) {
             if (!(weight >= 0) || !Double.isFinite(weight)) {
                 throw new IllegalArgumentException("connection weight must be finite and >= 0, got " + weight
                         + " for " + fromId + " -> " + toId);
+            }
+            if (clearanceMeters < 0) {
+                throw new IllegalArgumentException("connection clearance must be >= 0 m or NaN, got "
+                        + clearanceMeters + " for " + fromId + " -> " + toId);
             }
             Place from = known(fromId);
             Place to = known(toId);
@@ -224,10 +286,22 @@ public final class TopologicalMap {
                 throw new IllegalArgumentException("a connection must join two different places, got " + fromId
                         + " -> " + toId);
             }
-            Connection c = new Connection(weight);
-            if (!graph.addEdge(from, to, c)) {
-                throw new IllegalArgumentException("places " + fromId + " and " + toId + " are already connected");
+            List<WorldPoint> polyline = new ArrayList<>(via.size() + 2);
+            polyline.add(from.position());
+            for (WorldPoint p : via) {
+                if (!Double.isFinite(p.x()) || !Double.isFinite(p.y())) {
+                    throw new IllegalArgumentException("connection " + fromId + " -> " + toId
+                            + " has a point that is not finite: " + p);
+                }
+                if (!p.equals(polyline.get(polyline.size() - 1))) {
+                    polyline.add(p);
+                }
             }
+            if (!to.position().equals(polyline.get(polyline.size() - 1)) || polyline.size() == 1) {
+                polyline.add(to.position());
+            }
+            Connection c = new Connection(weight, polyline, clearanceMeters);
+            graph.addEdge(from, to, c);
             graph.setEdgeWeight(c, weight);
             return this;
         }
@@ -238,10 +312,13 @@ public final class TopologicalMap {
          * @return the map
          */
         public TopologicalMap build() {
-            Graph<Place, Connection> copy = graph.getType().isDirected()
-                    ? new DefaultDirectedWeightedGraph<>(null, null) : new SimpleWeightedGraph<>(null, null);
+            Graph<Place, Connection> copy = newGraph(graph.getType().isDirected());
             org.jgrapht.Graphs.addGraph(copy, graph);
             return new TopologicalMap(copy, placesById);
+        }
+
+        private static Graph<Place, Connection> newGraph(boolean directed) {
+            return directed ? new DirectedWeightedMultigraph<>(null, null) : new WeightedMultigraph<>(null, null);
         }
 
         private Place known(long id) {

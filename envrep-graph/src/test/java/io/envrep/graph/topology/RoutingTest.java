@@ -63,7 +63,7 @@ class RoutingTest {
         assertEquals(6, detour.places().size());
     }
 
-    /** A*, bidirectional Dijkstra and Dijkstra agree on seeded random geometric graphs. */
+    /** A*, bidirectional Dijkstra, contraction hierarchies and Dijkstra agree on seeded random geometric graphs. */
     @Test
     void algorithms_agreeOnSeededRandomGraphs() {
         Random random = new Random(20261213L);
@@ -79,11 +79,8 @@ class RoutingTest {
                 int i = random.nextInt(n);
                 int j = random.nextInt(n);
                 if (i != j) {
-                    try {
-                        b.connect(i, j, Math.hypot(p[i].x() - p[j].x(), p[i].y() - p[j].y()) * (1 + random.nextDouble()));
-                    } catch (IllegalArgumentException alreadyConnected) {
-                        // a random graph may draw the same pair twice
-                    }
+                    // a random graph may draw the same pair twice: parallel connections are allowed
+                    b.connect(i, j, Math.hypot(p[i].x() - p[j].x(), p[i].y() - p[j].y()) * (1 + random.nextDouble()));
                 }
             }
             TopologicalMap map = b.build();

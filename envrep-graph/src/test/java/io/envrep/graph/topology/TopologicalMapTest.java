@@ -56,4 +56,24 @@ class TopologicalMapTest {
         assertThrows(IllegalArgumentException.class, () -> map.route(0, 9));
         assertThrows(UnsupportedOperationException.class, () -> map.graph().removeVertex(map.place(0)));
     }
+
+    @Test
+    void parallelConnections_keepTheirPolylinesAndTheCheaperOneRoutes() {
+        TopologicalMap map = TopologicalMap.undirected().add(place(0, "A")).add(place(1, "B"))
+                .connect(0, 1, 5, List.of(new WorldPoint(0, 1), new WorldPoint(1, 1)), 0.4)
+                .connect(0, 1, 3, List.of(new WorldPoint(0, -1), new WorldPoint(1, -1)), 0.2)
+                .build();
+        assertEquals(2, map.graph().edgeSet().size());
+        assertEquals(3.0, map.route(0, 1).cost());
+        for (Connection c : map.graph().edgeSet()) {
+            assertEquals(4, c.polyline().size());
+            assertEquals(map.place(0).position(), c.polyline().get(0));
+            assertEquals(map.place(1).position(), c.polyline().get(3));
+            assertEquals(3.0, c.lengthMeters(), 1e-12);
+        }
+        assertEquals("a connection must join two different places, got 1 -> 1",
+                assertThrows(IllegalArgumentException.class,
+                        () -> TopologicalMap.undirected().add(place(1, "B")).connect(1, 1, 1)).getMessage());
+        assertThrows(IllegalArgumentException.class, () -> new Place(3, "", new WorldPoint(Double.NaN, 0)));
+    }
 }
