@@ -12,4 +12,5 @@ module io.envrep.graph {
 
     exports io.envrep.graph.topology;
     exports io.envrep.graph.io;
+    exports io.envrep.graph.planning;
 }
