@@ -13,4 +13,5 @@ module io.envrep.graph {
     exports io.envrep.graph.topology;
     exports io.envrep.graph.io;
     exports io.envrep.graph.planning;
+    exports io.envrep.graph.roadmap;
 }

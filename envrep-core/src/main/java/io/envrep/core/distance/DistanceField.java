@@ -62,6 +62,21 @@ public final class DistanceField {
     }
 
     /**
+     * The whole feature transform as flat cell indices {@code row * cols + col} (row-major, like the field), for
+     * algorithms that walk every cell; -1 everywhere when the grid has no obstacle. O(cells) copy.
+     *
+     * @return a new array, one nearest obstacle index per cell
+     * @throws IllegalStateException if the field was computed without features
+     */
+    public int[] copyNearestObstacleIndices() {
+        if (features == null) {
+            throw new IllegalStateException("this field has no feature transform; compute it with "
+                    + "DistanceTransform.applyWithFeatures");
+        }
+        return features.clone();
+    }
+
+    /**
      * The centre of the nearest obstacle cell of the cell containing a world point.
      *
      * @param point a world point
