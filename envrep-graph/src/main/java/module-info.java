@@ -9,6 +9,7 @@ module io.envrep.graph {
     requires transitive io.envrep.core;
     requires transitive org.jgrapht.core;
     requires com.fasterxml.jackson.databind;
+    requires org.jgrapht.io;
 
     exports io.envrep.graph.topology;
     exports io.envrep.graph.io;

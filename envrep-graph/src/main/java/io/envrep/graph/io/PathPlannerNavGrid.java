@@ -1,0 +1,148 @@
+package io.envrep.graph.io;
+
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import io.envrep.core.distance.UnknownCells;
+import io.envrep.core.grid.Cell;
+import io.envrep.core.grid.CellState;
+import io.envrep.core.grid.GridGeometry;
+import io.envrep.core.grid.OccupancyGrid;
+import io.envrep.core.grid.WorldPoint;
+import io.envrep.core.inflation.DiscInflation;
+import java.io.IOException;
+import java.io.Writer;
+import java.util.Objects;
+import java.util.Optional;
+
+/**
+ * PathPlanner's navigation grid ({@code deploy/pathplanner/navgrid.json}): {@code field_size {x, y}} in metres,
+ * {@code nodeSizeMeters}, and {@code grid}, rows of booleans, {@code true} for an obstacle node. Row i covers
+ * {@code y} in {@code [i, i + 1) * nodeSize} and column j covers {@code x} in {@code [j, j + 1) * nodeSize}, both
+ * from the field origin, with {@code ceil(size / nodeSize)} rows and columns, as PathPlanner reads it.
+ *
+ * <p>PathPlanner wants a node free only where the robot's centre may be, so the robot radius is applied here (its
+ * users paint that buffer by hand): a node is an obstacle unless every map cell it overlaps is free after disc
+ * inflation by the radius ({@code sdf >= r}, unknown cells as obstacles); nodes outside the map are obstacles.
+ */
+public final class PathPlannerNavGrid {
+
+    private static final ObjectMapper JSON = new ObjectMapper();
+
+    private final double fieldX;
+    private final double fieldY;
+    private final double nodeSize;
+    private final boolean[][] obstacle;
+
+    private PathPlannerNavGrid(double fieldX, double fieldY, double nodeSize, boolean[][] obstacle) {
+        this.fieldX = fieldX;
+        this.fieldY = fieldY;
+        this.nodeSize = nodeSize;
+        this.obstacle = obstacle;
+    }
+
+    /**
+     * Makes the navigation grid of a map, the map's world frame being PathPlanner's field frame.
+     *
+     * @param grid         the map
+     * @param radiusMeters the robot radius in metres, {@code >= 0}
+     * @param nodeSize     the node size in metres ({@code > 0}; PathPlanner's default is 0.2)
+     * @param fieldX       the field length along x in metres ({@code > 0})
+     * @param fieldY       the field width along y in metres ({@code > 0})
+     * @return the navigation grid
+     * @throws IllegalArgumentException if a size is not positive and finite, or the grid would have more than
+     *                                  {@code 10^8} nodes
+     */
+    public static PathPlannerNavGrid of(OccupancyGrid grid, double radiusMeters, double nodeSize, double fieldX,
+            double fieldY) {
+        Objects.requireNonNull(grid, "grid");
+        for (double v : new double[] {nodeSize, fieldX, fieldY}) {
+            if (!(v > 0) || !Double.isFinite(v)) {
+                throw new IllegalArgumentException("node and field sizes must be finite and > 0 m, got node "
+                        + nodeSize + ", field " + fieldX + " x " + fieldY);
+            }
+        }
+        long rows = (long) Math.ceil(fieldY / nodeSize);
+        long cols = (long) Math.ceil(fieldX / nodeSize);
+        if (rows * cols > 100_000_000L) {
+            throw new IllegalArgumentException("a navigation grid of " + rows + " x " + cols + " nodes is too large "
+                    + "(at most 10^8); use a larger node size");
+        }
+        OccupancyGrid free = DiscInflation.inflate(grid, DiscInflation.Options.ofRadius(radiusMeters),
+                UnknownCells.OCCUPIED);
+        GridGeometry geo = grid.geometry();
+        boolean[][] obstacle = new boolean[(int) rows][(int) cols];
+        // sample each node square at spacing at most half a map cell, so every overlapped cell is seen
+        int samples = Math.max(2, (int) Math.ceil(2 * nodeSize / geo.resolution()) + 1);
+        for (int i = 0; i < rows; i++) {
+            for (int j = 0; j < cols; j++) {
+                boolean blocked = false;
+                for (int a = 0; a < samples && !blocked; a++) {
+                    double y = Math.min((i + (double) a / (samples - 1)) * nodeSize, fieldY);
+                    for (int b = 0; b < samples && !blocked; b++) {
+                        double x = Math.min((j + (double) b / (samples - 1)) * nodeSize, fieldX);
+                        Optional<Cell> c = geo.worldToCell(new WorldPoint(x, y));
+                        blocked = c.isEmpty() || free.state(c.get().row(), c.get().col()) != CellState.FREE;
+                    }
+                }
+                obstacle[i][j] = blocked;
+            }
+        }
+        return new PathPlannerNavGrid(fieldX, fieldY, nodeSize, obstacle);
+    }
+
+    /**
+     * Whether a node is an obstacle.
+     *
+     * @param row the row (along y)
+     * @param col the column (along x)
+     * @return true for an obstacle node
+     * @throws IndexOutOfBoundsException outside the grid
+     */
+    public boolean isObstacle(int row, int col) {
+        return obstacle[row][col];
+    }
+
+    /**
+     * Rows (along y).
+     *
+     * @return the row count
+     */
+    public int rows() {
+        return obstacle.length;
+    }
+
+    /**
+     * Columns (along x).
+     *
+     * @return the column count
+     */
+    public int cols() {
+        return obstacle.length == 0 ? 0 : obstacle[0].length;
+    }
+
+    /**
+     * Writes {@code navgrid.json}.
+     *
+     * @param out the destination; written, not closed
+     * @throws IOException if writing fails
+     */
+    public void write(Writer out) throws IOException {
+        ObjectNode root = JSON.createObjectNode();
+        ObjectNode size = root.putObject("field_size");
+        size.put("x", fieldX);
+        size.put("y", fieldY);
+        root.put("nodeSizeMeters", nodeSize);
+        ArrayNode rowsNode = root.putArray("grid");
+        for (boolean[] row : obstacle) {
+            ArrayNode r = rowsNode.addArray();
+            for (boolean b : row) {
+                r.add(b);
+            }
+        }
+        com.fasterxml.jackson.core.JsonGenerator gen = JSON.getFactory().createGenerator(out);
+        gen.disable(com.fasterxml.jackson.core.JsonGenerator.Feature.AUTO_CLOSE_TARGET);
+        JSON.writeValue(gen, root);
+        out.flush();
+    }
+}
