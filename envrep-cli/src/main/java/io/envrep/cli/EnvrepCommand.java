@@ -10,7 +10,7 @@ import picocli.CommandLine.Command;
                 + "signed distance fields and inflation.",
         subcommands = {DemoCommand.class, InfoCommand.class, ConvertCommand.class, SdfCommand.class,
             InflateCommand.class, CostmapCommand.class, ScansCommand.class, RasterizeCommand.class, VectorizeCommand.class,
-            RouteCommand.class,
+            RouteCommand.class, RoadmapCommand.class, NavgridCommand.class,
             picocli.CommandLine.HelpCommand.class})
 final class EnvrepCommand {
 }

@@ -1,7 +1,13 @@
 package io.envrep.cli;
 
 import com.fasterxml.jackson.databind.ObjectMapper;
+import io.envrep.core.grid.OccupancyGrid;
+import io.envrep.core.grid.WorldPoint;
+import io.envrep.core.picture.GridPictures;
 import io.envrep.graph.io.Nav2RouteGeoJson;
+import io.envrep.graph.planning.HybridPlanner;
+import io.envrep.graph.planning.PlannedPath;
+import io.envrep.graph.roadmap.VoronoiRoadmap;
 import io.envrep.graph.topology.Place;
 import io.envrep.graph.topology.Route;
 import io.envrep.graph.topology.TopologicalMap;
@@ -15,65 +21,103 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Locale;
 import java.util.Map;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
+import picocli.CommandLine.ParameterException;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
-/** {@code envrep route GRAPH.geojson --from ID --to ID}: the minimum-cost route on a nav2_route graph. */
+/**
+ * {@code envrep route GRAPH.geojson --from ID --to ID}: the minimum-cost route on a nav2_route graph; {@code envrep
+ * route MAP --from x,y --to x,y --radius R}: a path for a disc robot on a map.
+ */
 @Command(name = "route", mixinStandardHelpOptions = true,
-        description = "Finds the minimum-cost route between two places of a nav2_route GeoJSON graph (Point features "
-                + "are places with an integer id, MultiLineString features directed connections with startid, endid "
-                + "and an optional cost). Exit code 1 when there is no route.")
+        description = {"On a graph (.geojson, nav2_route: Point features are places with an integer id, MultiLineString "
+                + "features directed connections with startid, endid and an optional cost): the minimum-cost route "
+                + "between two place ids.",
+            "On a map (.yaml, .npy, .csv, .json): a path for a disc robot of --radius between two world points, by "
+                + "grid A*, the roadmap, or the hybrid planner (default: roadmap route, grid joins, shortcuts). "
+                + "--queries answers many x0,y0,x1,y1 lines, one JSON object per line.",
+            "Exit code 1 when there is no route, 3 for bad data (unknown ids, points outside the map or in an "
+                + "obstacle with no free cell within --repair)."})
 final class RouteCommand implements Callable<Integer> {
 
     @Spec
     private CommandSpec spec;
 
-    @Parameters(index = "0", paramLabel = "GRAPH", description = "the graph (.geojson)")
-    private Path graph;
+    @Parameters(index = "0", paramLabel = "GRAPH|MAP", description = "a graph (.geojson) or a map")
+    private Path input;
 
-    @Option(names = "--from", required = true, paramLabel = "ID", description = "the start place id")
-    private long from;
+    @Option(names = "--from", paramLabel = "ID|X,Y", description = "the start: a place id, or x,y in metres on a map")
+    private String from;
 
-    @Option(names = "--to", required = true, paramLabel = "ID", description = "the goal place id")
-    private long to;
+    @Option(names = "--to", paramLabel = "ID|X,Y", description = "the goal: a place id, or x,y in metres on a map")
+    private String to;
 
     @Option(names = "--algorithm", defaultValue = "DIJKSTRA", paramLabel = "NAME",
-            description = "dijkstra (default), a_star (Euclidean heuristic; needs weights >= lengths) or "
-                    + "bidirectional_dijkstra")
+            description = "graphs: dijkstra (default), a_star (Euclidean heuristic; needs weights >= lengths), "
+                    + "bidirectional_dijkstra or contraction_hierarchy")
     private TopologicalMap.Algorithm algorithm;
 
-    @Option(names = "--json", description = "print one JSON object with the path (place ids) and its cost")
+    @Option(names = "--radius", paramLabel = "METRES", description = "maps: the robot radius in metres (required)")
+    private Double radius;
+
+    @Option(names = "--planner", defaultValue = "HYBRID", paramLabel = "NAME",
+            description = "maps: grid (A* through cell centres), roadmap, or hybrid (default)")
+    private HybridPlanner.Mode planner;
+
+    @Option(names = "--roadmap", paramLabel = "GRAPH.geojson",
+            description = "maps: reuse a roadmap written by 'envrep roadmap' (planning_ms then counts the query alone)")
+    private Path roadmapFile;
+
+    @Option(names = "--queries", paramLabel = "PAIRS.csv",
+            description = "maps: answer every line x0,y0,x1,y1 of this file, one JSON object per line")
+    private Path queries;
+
+    @Option(names = "--repair", defaultValue = "1.0", paramLabel = "METRES",
+            description = "maps: move a start or goal that is not free by at most this much (default 1.0)")
+    private double repair;
+
+    @Option(names = "--picture", paramLabel = "FILE.png", description = "maps: draw the roadmap and the path")
+    private Path picture;
+
+    @Option(names = "--json", description = "print one JSON object: for a graph {path: [ids], cost}; for a map "
+            + "{path: [[x, y], ...], length, cost, clearance, planning_ms, start_moved, goal_moved}")
     private boolean json;
+
+    @Mixin
+    private MapInput mapInput;
 
     @Mixin
     private Verbosity verbosity;
 
     @Override
     public Integer call() throws Exception {
-        TopologicalMap map;
-        try (Reader r = Files.newBufferedReader(graph, StandardCharsets.UTF_8)) {
-            map = Nav2RouteGeoJson.read(r, graph.toString());
-        } catch (NoSuchFileException e) {
-            throw new CliException(CliException.FAILED, graph + ": no such file");
-        } catch (IOException e) {
-            throw new CliException(CliException.FAILED, graph + ": cannot read: " + e.getMessage(), e);
+        return MapFiles.extension(input).equals("geojson") ? onGraph() : onMap();
+    }
+
+    private Integer onGraph() throws Exception {
+        if (from == null || to == null) {
+            throw new ParameterException(spec.commandLine(), "--from and --to: both place ids are required");
         }
-        for (long id : new long[] {from, to}) {
+        long fromId = parseId(from, "--from");
+        long toId = parseId(to, "--to");
+        TopologicalMap map = readGraph(input);
+        for (long id : new long[] {fromId, toId}) {
             try {
                 map.place(id);
             } catch (IllegalArgumentException e) {
-                throw new CliException(CliException.DATA, graph + ": " + e.getMessage());
+                throw new CliException(CliException.DATA, input + ": " + e.getMessage());
             }
         }
-        Route route = map.route(from, to, algorithm);
+        Route route = map.route(fromId, toId, algorithm);
         if (!route.found()) {
-            throw new CliException(CliException.FAILED, graph + ": no route from " + from + " to " + to);
+            throw new CliException(CliException.FAILED, input + ": no route from " + fromId + " to " + toId);
         }
         List<Long> ids = new ArrayList<>();
         for (Place p : route.places()) {
@@ -90,5 +134,186 @@ final class RouteCommand implements Callable<Integer> {
         }
         out.flush();
         return 0;
+    }
+
+    private Integer onMap() throws Exception {
+        if (radius == null || !Double.isFinite(radius) || radius < 0) {
+            throw new ParameterException(spec.commandLine(), "--radius: a finite robot radius in metres >= 0 is "
+                    + "required on a map, got " + radius);
+        }
+        if (!(repair >= 0) || !Double.isFinite(repair)) {
+            throw new ParameterException(spec.commandLine(), "--repair: must be finite and >= 0 m, got " + repair);
+        }
+        if ((queries == null) == (from == null || to == null)) {
+            throw new ParameterException(spec.commandLine(), "give either --from x,y and --to x,y, or --queries FILE");
+        }
+        if (picture != null && (queries != null || !MapFiles.extension(picture).equals("png"))) {
+            throw new ParameterException(spec.commandLine(), "--picture: expected a .png file and one query");
+        }
+        List<double[]> pairs = new ArrayList<>();
+        if (queries != null) {
+            pairs = readQueries(queries);
+        } else {
+            double[] a = parsePoint(from, "--from");
+            double[] b = parsePoint(to, "--to");
+            pairs.add(new double[] {a[0], a[1], b[0], b[1]});
+        }
+        MapFiles.Loaded loaded = MapFiles.read(input, mapInput);
+        OccupancyGrid grid = loaded.grid();
+        long setup = System.nanoTime();
+        HybridPlanner hybrid;
+        TopologicalMap roadmap;
+        if (roadmapFile != null) {
+            roadmap = readGraph(roadmapFile);
+            hybrid = HybridPlanner.of(grid, roadmap, new HybridPlanner.Options(radius, repair));
+            setup = System.nanoTime();
+        } else if (planner == HybridPlanner.Mode.GRID) {
+            roadmap = TopologicalMap.undirected().build();
+            hybrid = HybridPlanner.of(grid, roadmap, new HybridPlanner.Options(radius, repair));
+        } else {
+            VoronoiRoadmap built = VoronoiRoadmap.build(grid, VoronoiRoadmap.Options.ofRadius(radius));
+            roadmap = built.map();
+            hybrid = HybridPlanner.of(grid, built, repair);
+        }
+        double setupMs = (System.nanoTime() - setup) / 1e6;
+        List<Map<String, Object>> results = new ArrayList<>();
+        boolean allFound = true;
+        PlannedPath last = null;
+        for (int i = 0; i < pairs.size(); i++) {
+            double[] q = pairs.get(i);
+            long t0 = System.nanoTime();
+            PlannedPath p;
+            try {
+                p = hybrid.plan(new WorldPoint(q[0], q[1]), new WorldPoint(q[2], q[3]), planner);
+            } catch (IllegalArgumentException e) {
+                String where = queries != null ? queries + ": line " + (i + 1) + ": " : input + ": ";
+                throw new CliException(CliException.DATA, where + e.getMessage());
+            }
+            double ms = (System.nanoTime() - t0) / 1e6 + (queries == null ? setupMs : 0);
+            allFound &= p.found();
+            last = p;
+            results.add(toJson(p, ms));
+        }
+        if (picture != null) {
+            PlannedPath drawn = last;
+            OccupancyGrid free = io.envrep.core.inflation.DiscInflation.inflate(grid,
+                    new io.envrep.core.inflation.DiscInflation.Options(radius,
+                            io.envrep.core.inflation.CollisionRule.OPEN, true),
+                    io.envrep.core.distance.UnknownCells.OCCUPIED);
+            new AtomicOutputs().add(picture, o -> GridPictures.writePng(RoutePictures.draw(grid, free,
+                    planner == HybridPlanner.Mode.GRID ? null : roadmap, drawn.points()), o))
+                    .refuseOverwriting(loaded.files()).commit();
+        }
+        PrintWriter out = spec.commandLine().getOut();
+        ObjectMapper mapper = new ObjectMapper();
+        for (Map<String, Object> r : results) {
+            if (json || queries != null) {
+                out.println(mapper.writeValueAsString(r));
+            } else if (Boolean.TRUE.equals(r.get("found"))) {
+                out.println(String.format(Locale.ROOT, "route: %d points, length %.3f m, clearance %.3f m, "
+                        + "planned in %.1f ms", ((List<?>) r.get("path")).size(), (Double) r.get("length"),
+                        (Double) r.get("clearance"), (Double) r.get("planning_ms")));
+            }
+        }
+        out.flush();
+        if (!allFound) {
+            throw new CliException(CliException.FAILED, input + ": no route"
+                    + (pairs.size() > 1 ? " for some queries (their objects have found: false)" : " from " + from
+                    + " to " + to));
+        }
+        return 0;
+    }
+
+    private static Map<String, Object> toJson(PlannedPath p, double planningMs) {
+        Map<String, Object> o = new LinkedHashMap<>();
+        List<double[]> points = new ArrayList<>();
+        for (WorldPoint w : p.points()) {
+            points.add(new double[] {w.x(), w.y()});
+        }
+        o.put("found", p.found());
+        o.put("path", points);
+        o.put("length", p.found() ? p.lengthMeters() : null);
+        o.put("cost", p.found() ? p.lengthMeters() : null);
+        o.put("clearance", p.found() && Double.isFinite(p.clearanceMeters()) ? p.clearanceMeters() : null);
+        o.put("planning_ms", planningMs);
+        o.put("start_moved", p.startMovedMeters());
+        o.put("goal_moved", p.goalMovedMeters());
+        return o;
+    }
+
+    private TopologicalMap readGraph(Path file) {
+        try (Reader r = Files.newBufferedReader(file, StandardCharsets.UTF_8)) {
+            return Nav2RouteGeoJson.read(r, file.toString());
+        } catch (NoSuchFileException e) {
+            throw new CliException(CliException.FAILED, file + ": no such file");
+        } catch (IOException e) {
+            throw new CliException(CliException.FAILED, file + ": cannot read: " + e.getMessage(), e);
+        } catch (IllegalArgumentException e) {
+            throw new CliException(CliException.DATA, e.getMessage());
+        }
+    }
+
+    private List<double[]> readQueries(Path file) {
+        List<String> lines;
+        try {
+            lines = Files.readAllLines(file, StandardCharsets.UTF_8);
+        } catch (NoSuchFileException e) {
+            throw new CliException(CliException.FAILED, file + ": no such file");
+        } catch (IOException e) {
+            throw new CliException(CliException.FAILED, file + ": cannot read: " + e.getMessage(), e);
+        }
+        List<double[]> pairs = new ArrayList<>();
+        for (int i = 0; i < lines.size(); i++) {
+            String line = lines.get(i).trim();
+            if (line.isEmpty() || line.startsWith("#")) {
+                continue;
+            }
+            double[] v = numbers(line, 4);
+            if (v == null) {
+                throw new CliException(CliException.DATA, file + ": line " + (i + 1) + ": expected x0,y0,x1,y1 as "
+                        + "four finite numbers, got '" + line + "'");
+            }
+            pairs.add(v);
+        }
+        if (pairs.isEmpty()) {
+            throw new CliException(CliException.DATA, file + ": no queries (expected lines x0,y0,x1,y1)");
+        }
+        return pairs;
+    }
+
+    private double[] parsePoint(String text, String option) {
+        double[] v = numbers(text, 2);
+        if (v == null) {
+            throw new ParameterException(spec.commandLine(), option + ": expected x,y in metres, got '" + text + "'");
+        }
+        return v;
+    }
+
+    private long parseId(String text, String option) {
+        try {
+            return Long.parseLong(text.trim());
+        } catch (NumberFormatException e) {
+            throw new ParameterException(spec.commandLine(), option + ": expected an integer place id on a graph, "
+                    + "got '" + text + "'");
+        }
+    }
+
+    private static double[] numbers(String text, int count) {
+        String[] parts = text.split(",", -1);
+        if (parts.length != count) {
+            return null;
+        }
+        double[] v = new double[count];
+        for (int i = 0; i < count; i++) {
+            try {
+                v[i] = Double.parseDouble(parts[i].trim());
+            } catch (NumberFormatException e) {
+                return null;
+            }
+            if (!Double.isFinite(v[i])) {
+                return null;
+            }
+        }
+        return v;
     }
 }

@@ -1,0 +1,152 @@
+package io.envrep.cli;
+
+import io.envrep.core.grid.GridGeometry;
+import io.envrep.core.grid.OccupancyGrid;
+import io.envrep.core.grid.Pose2D;
+import io.envrep.geometry.io.GeometryFiles;
+import io.envrep.geometry.raster.CenterArithmetic;
+import io.envrep.geometry.raster.PolygonRasterizer;
+import io.envrep.geometry.raster.RasterRule;
+import io.envrep.graph.io.PathPlannerNavGrid;
+import java.io.IOException;
+import java.io.OutputStreamWriter;
+import java.io.Writer;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.concurrent.Callable;
+import org.locationtech.jts.geom.Geometry;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.ParameterException;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/** {@code envrep navgrid MAP|GEOMETRY --radius R --out navgrid.json}: PathPlanner's navigation grid. */
+@Command(name = "navgrid", mixinStandardHelpOptions = true,
+        description = "Writes PathPlanner's navgrid.json (field_size, nodeSizeMeters, grid: true = obstacle) from a map "
+                + "or from obstacle polygons (.wkt, .geojson; rasterised with the ANY rule at a quarter node), with the "
+                + "robot radius applied: a node is free only if every map cell it overlaps is free for the robot's "
+                + "centre. The map's world frame is the field frame.")
+final class NavgridCommand implements Callable<Integer> {
+
+    @Spec
+    private CommandSpec spec;
+
+    @Parameters(index = "0", paramLabel = "MAP|GEOMETRY", description = "a map, or obstacles as .wkt / .geojson")
+    private Path input;
+
+    @Option(names = "--radius", required = true, paramLabel = "METRES", description = "the robot radius in metres")
+    private double radius;
+
+    @Option(names = "--node-size", defaultValue = "0.2", paramLabel = "METRES",
+            description = "the node size in metres (default 0.2, PathPlanner's)")
+    private double nodeSize;
+
+    @Option(names = "--field", paramLabel = "X,Y",
+            description = "the field size in metres (default: from the origin to the map's far corner; required for "
+                    + "geometry)")
+    private String field;
+
+    @Option(names = "--out", required = true, paramLabel = "FILE.json", description = "the navgrid.json to write")
+    private Path out;
+
+    @Mixin
+    private MapInput mapInput;
+
+    @Mixin
+    private Verbosity verbosity;
+
+    @Override
+    public Integer call() {
+        if (!Double.isFinite(radius) || radius < 0) {
+            throw new ParameterException(spec.commandLine(), "--radius: must be finite and >= 0 m, got " + radius);
+        }
+        if (!(nodeSize > 0) || !Double.isFinite(nodeSize)) {
+            throw new ParameterException(spec.commandLine(), "--node-size: must be finite and > 0 m, got " + nodeSize);
+        }
+        if (!MapFiles.extension(out).equals("json")) {
+            throw new ParameterException(spec.commandLine(), "--out: expected a .json file, got '" + out + "'");
+        }
+        double[] size = field == null ? null : parseField();
+        String ext = MapFiles.extension(input);
+        OccupancyGrid grid;
+        List<Path> inputs;
+        if (ext.equals("wkt") || ext.equals("geojson")) {
+            if (size == null) {
+                throw new ParameterException(spec.commandLine(), "--field X,Y is required for obstacle geometry");
+            }
+            Geometry g;
+            try {
+                g = GeometryFiles.read(input, false);
+            } catch (NoSuchFileException e) {
+                throw new CliException(CliException.FAILED, input + ": no such file");
+            } catch (IOException e) {
+                throw new CliException(CliException.FAILED, input + ": cannot read: " + e.getMessage(), e);
+            }
+            double res = nodeSize / 4;
+            double cells = Math.ceil(size[0] / res - 1e-9) * Math.ceil(size[1] / res - 1e-9);
+            if (cells > GridGeometry.MAX_CELLS) {
+                throw new CliException(CliException.DATA, "--field " + field + " at " + res + " m is " + cells
+                        + " cells, more than " + GridGeometry.MAX_CELLS);
+            }
+            GridGeometry frame = new GridGeometry((int) Math.ceil(size[1] / res - 1e-9),
+                    (int) Math.ceil(size[0] / res - 1e-9), res, Pose2D.ofPosition(0, 0));
+            grid = PolygonRasterizer.of(new PolygonRasterizer.Options(RasterRule.ANY, CenterArithmetic.STANDARD))
+                    .apply(g, frame);
+            inputs = List.of(input);
+        } else {
+            MapFiles.Loaded loaded = MapFiles.read(input, mapInput);
+            grid = loaded.grid();
+            inputs = loaded.files();
+            if (size == null) {
+                GridGeometry geo = grid.geometry();
+                double maxX = Double.NEGATIVE_INFINITY;
+                double maxY = Double.NEGATIVE_INFINITY;
+                for (double[] corner : new double[][] {{0, 0}, {geo.widthMeters(), 0}, {0, geo.heightMeters()},
+                    {geo.widthMeters(), geo.heightMeters()}}) {
+                    var w = geo.gridToWorld(corner[0], corner[1]);
+                    maxX = Math.max(maxX, w.x());
+                    maxY = Math.max(maxY, w.y());
+                }
+                if (!(maxX > 0) || !(maxY > 0)) {
+                    throw new CliException(CliException.DATA, input + ": the map lies at x <= 0 or y <= 0, outside a "
+                            + "PathPlanner field; give --field X,Y");
+                }
+                size = new double[] {maxX, maxY};
+            }
+        }
+        PathPlannerNavGrid nav;
+        try {
+            nav = PathPlannerNavGrid.of(grid, radius, nodeSize, size[0], size[1]);
+        } catch (IllegalArgumentException e) {
+            throw new CliException(CliException.DATA, input + ": " + e.getMessage());
+        }
+        new AtomicOutputs().add(out, o -> {
+            Writer w = new OutputStreamWriter(o, StandardCharsets.UTF_8);
+            nav.write(w);
+            w.flush();
+        }).refuseOverwriting(inputs).commit();
+        return 0;
+    }
+
+    private double[] parseField() {
+        String[] parts = field.split(",", -1);
+        try {
+            if (parts.length == 2) {
+                double x = Double.parseDouble(parts[0].trim());
+                double y = Double.parseDouble(parts[1].trim());
+                if (x > 0 && y > 0 && Double.isFinite(x) && Double.isFinite(y)) {
+                    return new double[] {x, y};
+                }
+            }
+        } catch (NumberFormatException e) {
+            // reported below
+        }
+        throw new ParameterException(spec.commandLine(), "--field: expected X,Y in metres, both > 0, got '" + field
+                + "'");
+    }
+}
