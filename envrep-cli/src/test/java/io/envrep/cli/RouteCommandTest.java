@@ -47,4 +47,86 @@ class RouteCommandTest {
         assertTrue(unknown.err().contains("place id 42 is not in this map"), unknown.err());
         assertEquals(2, DemoCommandTest.run("route", g.toString(), "--from", "x", "--to", "1").code());
     }
+
+    static final String SANDBOX = "../testdata/maps/tb3_sandbox/tb3_sandbox.yaml";
+
+    @Test
+    void roadmapThenRouteOnTheMap_reusesTheRoadmapAndAnswersQueries() throws IOException {
+        Path g = dir.resolve("sandbox.geojson");
+        Path png = dir.resolve("sandbox.png");
+        DemoCommandTest.Result built = DemoCommandTest.run("roadmap", SANDBOX, "--radius", "0.2", "--out", g.toString(),
+                "--picture", png.toString(), "--json");
+        assertEquals(0, built.code(), built.err());
+        JsonNode summary = new ObjectMapper().readTree(built.out());
+        assertTrue(summary.get("places").asInt() > 3 && summary.get("connections").asInt() > 3, built.out());
+        assertTrue(Files.size(png) > 0);
+        DemoCommandTest.Result r = DemoCommandTest.run("route", SANDBOX, "--radius", "0.2", "--roadmap", g.toString(),
+                "--from", "-1.5,-0.5", "--to", "1.5,0.5", "--json");
+        assertEquals(0, r.code(), r.err());
+        JsonNode j = new ObjectMapper().readTree(r.out());
+        assertEquals("[-1.5,-0.5]", j.get("path").get(0).toString());
+        assertEquals("[1.5,0.5]", j.get("path").get(j.get("path").size() - 1).toString());
+        assertTrue(j.get("length").asDouble() >= Math.hypot(3, 1) - 1e-9);
+        assertEquals(j.get("length").asDouble(), j.get("cost").asDouble());
+        assertTrue(j.get("clearance").asDouble() >= 0.2, r.out());
+        for (String key : new String[] {"planning_ms", "start_moved", "goal_moved"}) {
+            assertTrue(j.has(key), key);
+        }
+        DemoCommandTest.Result grid = DemoCommandTest.run("route", SANDBOX, "--radius", "0.2", "--planner", "grid",
+                "--from", "-1.5,-0.5", "--to", "1.5,0.5", "--json");
+        assertEquals(0, grid.code(), grid.err());
+        assertTrue(new ObjectMapper().readTree(grid.out()).get("length").asDouble() >= j.get("length").asDouble()
+                * 0.9);
+
+        Path q = dir.resolve("pairs.csv");
+        Files.writeString(q, "-1.5,-0.5,1.5,0.5\n# a comment\n1.5,0.5,-1.5,-0.5\n");
+        DemoCommandTest.Result many = DemoCommandTest.run("route", SANDBOX, "--radius", "0.2", "--roadmap",
+                g.toString(), "--queries", q.toString());
+        assertEquals(0, many.code(), many.err());
+        String[] lines = many.out().split("\n");
+        assertEquals(2, lines.length);
+        // the greedy shortcuts are not symmetric: the way back may differ a little, never below the straight line
+        double there = new ObjectMapper().readTree(lines[0]).get("length").asDouble();
+        double back = new ObjectMapper().readTree(lines[1]).get("length").asDouble();
+        assertEquals(j.get("length").asDouble(), there, 1e-12);
+        assertTrue(back >= Math.hypot(3, 1) - 1e-9 && Math.abs(back - there) < 0.1 * there, lines[1]);
+
+        Files.writeString(q, "-1.5,-0.5,1.5,0.5\n-1.5,-0.5,1.5\n");
+        DemoCommandTest.Result bad = DemoCommandTest.run("route", SANDBOX, "--radius", "0.2", "--queries", q.toString());
+        assertEquals(3, bad.code());
+        assertTrue(bad.err().contains("line 2: expected x0,y0,x1,y1"), bad.err());
+        assertEquals("", bad.out());
+        DemoCommandTest.Result outside = DemoCommandTest.run("route", SANDBOX, "--radius", "0.2", "--roadmap",
+                g.toString(), "--from", "-1.5,-0.5", "--to", "50,0");
+        assertEquals(3, outside.code());
+        assertTrue(outside.err().contains("goal (50.0, 0.0) is outside the map"), outside.err());
+        assertEquals(2, DemoCommandTest.run("route", SANDBOX, "--from", "0,0", "--to", "1,1").code(),
+                "a map needs --radius");
+        assertEquals(2, DemoCommandTest.run("roadmap", SANDBOX, "--radius", "0.2", "--out", "x.txt").code());
+    }
+
+    @Test
+    void navgrid_writesPathPlannersLayout() throws IOException {
+        Path out = dir.resolve("navgrid.json");
+        DemoCommandTest.Result r = DemoCommandTest.run("navgrid", SANDBOX, "--radius", "0.2", "--field", "8,4",
+                "--out", out.toString());
+        assertEquals(0, r.code(), r.err());
+        JsonNode j = new ObjectMapper().readTree(Files.readString(out));
+        assertEquals(8.0, j.get("field_size").get("x").asDouble());
+        assertEquals(0.2, j.get("nodeSizeMeters").asDouble());
+        assertEquals(20, j.get("grid").size());
+        assertEquals(40, j.get("grid").get(0).size());
+        Path wkt = dir.resolve("box.wkt");
+        Files.writeString(wkt, "POLYGON ((1 1, 2 1, 2 2, 1 2, 1 1))");
+        Path out2 = dir.resolve("poly.json");
+        DemoCommandTest.Result p = DemoCommandTest.run("navgrid", wkt.toString(), "--radius", "0.3", "--field", "4,3",
+                "--out", out2.toString());
+        assertEquals(0, p.code(), p.err());
+        JsonNode grid = new ObjectMapper().readTree(Files.readString(out2)).get("grid");
+        assertTrue(grid.get(7).get(7).asBoolean(), "inside the box");
+        assertTrue(grid.get(7).get(4).asBoolean(), "x in [0.8, 1.0]: within 0.3 m of the box");
+        assertTrue(!grid.get(7).get(2).asBoolean(), "x in [0.4, 0.6]: clear of the box");
+        assertEquals(2, DemoCommandTest.run("navgrid", wkt.toString(), "--radius", "0.3", "--out",
+                dir.resolve("p3.json").toString()).code(), "geometry needs --field");
+    }
 }
