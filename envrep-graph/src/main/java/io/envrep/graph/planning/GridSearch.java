@@ -3,7 +3,7 @@ package io.envrep.graph.planning;
 import java.util.Arrays;
 
 /**
- * The search engine under {@link GridAStar} and {@link HybridPlanner}: A* and bounded Dijkstra on an 8-connected
+ * The search engine under {@link GridAStar} and {@link HybridPlanner}: A* and multi-source Dijkstra on an 8-connected
  * grid without corner cutting, on primitive arrays only (a double, an int and a byte per cell, allocated once and
  * reused by generation stamps; a binary heap of cell indices). Not thread-safe: its owners serialise queries.
  */
@@ -16,18 +16,6 @@ final class GridSearch {
     // four straight moves first, then the diagonals; direction d moves by (DR[d], DC[d])
     private static final int[] DR = {0, 0, 1, -1, 1, 1, -1, -1};
     private static final int[] DC = {1, -1, 0, 0, 1, -1, 1, -1};
-
-    /** Receives cells as a Dijkstra exploration settles them. */
-    interface Explorer {
-        /**
-         * A cell was settled at a path cost.
-         *
-         * @param cell the cell index
-         * @param cost its path cost in cells
-         * @return the cost beyond which the exploration stops
-         */
-        double settled(int cell, double cost);
-    }
 
     private final int rows;
     private final int cols;
@@ -104,27 +92,22 @@ final class GridSearch {
         return Double.POSITIVE_INFINITY;
     }
 
-    /** Dijkstra from s: settles cells in order of cost and stops once the explorer's bound is passed. */
-    void explore(int s, Explorer explorer) {
+    /**
+     * Dijkstra from many sources at once over every reachable cell: afterwards {@link #cost} is each cell's
+     * distance to the nearest source and {@link #path} leads from that source to the cell.
+     */
+    void flood(int[] sources) {
         begin();
-        if (!passable(s)) {
-            return;
+        for (int s : sources) {
+            if (passable(s)) {
+                open(s, 0, 0, (byte) -1);
+            }
         }
-        open(s, 0, 0, (byte) -1);
-        double bound = Double.POSITIVE_INFINITY;
         while (heapSize > 0) {
-            if (heapKey[0] > bound) {
-                return;
-            }
             int u = pop();
-            if (u < 0) {
-                continue;
+            if (u >= 0) {
+                relax(u, 0, 0, false);
             }
-            bound = explorer.settled(u, g[u]);
-            if (g[u] > bound) {
-                return;
-            }
-            relax(u, 0, 0, false);
         }
     }
 

@@ -26,19 +26,21 @@ import org.jgrapht.Graph;
  * roadmap, the local parts on the grid.
  *
  * <p>A query: (1) the start and goal are repaired to the nearest free cell within the repair distance when they
- * are not free (the result says how far they moved); (2) each is joined to the roadmap by a local Dijkstra on the
- * grid (8-connected, no corner cutting) that collects the roadmap cells it reaches first (and those up to one
- * robot radius farther); (3) the route through the
+ * are not free (the result says how far they moved); (2) each is joined to the roadmap by its shortest grid path
+ * (8-connected, no corner cutting) to the nearest roadmap cell, from a Dijkstra flood out of every roadmap cell
+ * made once when the planner is built; (3) the route through the
  * roadmap is found by A* (the Euclidean heuristic: roadmap connections are searched by their length); (4) the
- * resulting polyline is shortened by collision-checked shortcuts ({@link Mode#HYBRID}). Every segment of the
+ * resulting polyline is shortened by collision-checked shortcuts and pulled taut around the corners
+ * ({@link Mode#HYBRID}). Every segment of the
  * result lies in the free configuration space: the cells left free by conservative disc inflation
  * ({@code sdf >= r + √2/2·Δ}, unknown cells are obstacles), so that every point of the path is at least r from
  * every obstacle cell centre. Roadmap connections with a segment outside it are not used. When the roadmap gives
  * no route (a foreign roadmap that misses a region) the planner falls back to grid A*, so "no route" means the
  * goal is unreachable in the free space.
  *
- * <p>Queries on one planner are serialised (synchronized); the search state is primitive arrays of about 28 bytes
- * per cell, allocated once.
+ * <p>Queries on one planner are serialised (synchronized); the search state and the flood are primitive arrays of
+ * about 30 bytes per cell, allocated once. A query costs the roadmap search, the two grid paths to the roadmap and
+ * the collision checks of the shortening, not a grid search over the map.
  */
 public final class HybridPlanner {
 
@@ -48,7 +50,7 @@ public final class HybridPlanner {
         GRID,
         /** The roadmap route joined to start and goal, not shortened. */
         ROADMAP,
-        /** The roadmap route, shortened by collision-checked shortcuts; a straight line when it is free. */
+        /** The roadmap route, shortened by shortcuts and pulled taut (every segment checked); a straight line when it is free. */
         HYBRID
     }
 
@@ -87,14 +89,20 @@ public final class HybridPlanner {
         }
     }
 
+    /** Tightening splits segments into pieces of at most this length. */
+    private static final double TIGHTEN_PIECE_METERS = 1.0;
+    /** Tightening passes over the inner vertices. */
+    private static final int TIGHTEN_PASSES = 4;
+
     private final GridGeometry geo;
     private final int cols;
     private final double res;
     private final byte[] free;
     private final SignedDistanceField sdf;
     private final Options options;
-    private final GridSearch fromStart;
-    private final GridSearch fromGoal;
+    private final GridSearch search;
+    /** A flood from every roadmap cell: each free cell's shortest grid path to the roadmap. Read-only. */
+    private final GridSearch toRoadmap;
     private final boolean bidirectional;
     // the usable roadmap, in primitive arrays: nodes, edges (u -> v with polylines), adjacency
     private final int nodeCount;
@@ -127,8 +135,8 @@ public final class HybridPlanner {
             free[i] = codes[i] == freeCode ? 0 : (byte) GridSearch.BLOCKED;
         }
         this.sdf = SignedDistanceField.compute(grid);
-        this.fromStart = new GridSearch(geo.rows(), cols, free, 0);
-        this.fromGoal = new GridSearch(geo.rows(), cols, free, 0);
+        this.search = new GridSearch(geo.rows(), cols, free, 0);
+        this.toRoadmap = new GridSearch(geo.rows(), cols, free, 0);
         Graph<Place, Connection> g = roadmap.graph();
         this.bidirectional = !g.getType().isDirected();
         Map<Place, Integer> index = new HashMap<>();
@@ -221,6 +229,8 @@ public final class HybridPlanner {
             tagSegment[t] = tags.get(t)[1];
             tagNext[t] = tags.get(t)[2];
         }
+        int[] sources = java.util.stream.IntStream.range(0, n).filter(i -> tagFirst[i] >= 0).toArray();
+        toRoadmap.flood(sources);
     }
 
     /**
@@ -313,7 +323,7 @@ public final class HybridPlanner {
                 path = gridPath(s, t);
             }
             if (path != null && mode == Mode.HYBRID) {
-                path = shortcut(path);
+                path = shortcut(tighten(shortcut(path)));
             }
         }
         if (path == null) {
@@ -394,10 +404,10 @@ public final class HybridPlanner {
     }
 
     private List<double[]> gridPath(Endpoint s, Endpoint t) {
-        if (fromStart.aStar(s.cell, t.cell) == Double.POSITIVE_INFINITY) {
+        if (search.aStar(s.cell, t.cell) == Double.POSITIVE_INFINITY) {
             return null;
         }
-        int[] cells = fromStart.path(t.cell);
+        int[] cells = search.path(t.cell);
         List<double[]> path = new ArrayList<>(cells.length + 1);
         path.add(new double[] {s.x, s.y});
         for (int i = 1; i < cells.length - 1; i++) {
@@ -433,25 +443,23 @@ public final class HybridPlanner {
         }
     }
 
-    private List<Entry> entries(GridSearch search, Endpoint from, int other, double[] otherCost) {
+    /**
+     * The ways onto the roadmap from an endpoint: the shortest grid path to the nearest roadmap cell (precomputed
+     * by the flood), then onto each connection through that cell.
+     */
+    private List<Entry> entries(Endpoint from) {
         List<Entry> found = new ArrayList<>();
-        // entries up to one robot radius beyond the first one reached: a wider search finds no shorter paths on
-        // the warehouse map once shortcuts are applied (200 queries: median length ratio 1.017 with a margin of
-        // 0.3 m or 1.0 m, 1.023 with none) but costs three times as long (12 ms against 4.4 ms a query)
-        double margin = Math.max(options.radiusMeters(), 2 * res) / res;
-        otherCost[0] = Double.POSITIVE_INFINITY;
-        search.explore(from.cell, (cell, cost) -> {
-            if (cell == other) {
-                otherCost[0] = cost;
+        double cost = toRoadmap.cost(from.cell);
+        if (cost == Double.POSITIVE_INFINITY) {
+            return found;
+        }
+        int cell = toRoadmap.path(from.cell)[0];
+        for (int t = tagFirst[cell]; t >= 0; t = tagNext[t]) {
+            Entry e = entry(cell, cost, tagEdge[t], tagSegment[t]);
+            if (e != null) {
+                found.add(e);
             }
-            for (int t = tagFirst[cell]; t >= 0; t = tagNext[t]) {
-                Entry e = entry(cell, cost, tagEdge[t], tagSegment[t]);
-                if (e != null) {
-                    found.add(e);
-                }
-            }
-            return found.isEmpty() ? Double.POSITIVE_INFINITY : found.get(0).cost / res + margin;
-        });
+        }
         return found;
     }
 
@@ -474,12 +482,10 @@ public final class HybridPlanner {
     }
 
     private List<double[]> roadmapPath(Endpoint s, Endpoint t) {
-        double[] direct = new double[1];
-        double[] unused = new double[1];
-        List<Entry> starts = entries(fromStart, s, t.cell, direct);
-        List<Entry> goals = entries(fromGoal, t, -1, unused);
-        double best = direct[0] * res;
-        int kind = best < Double.POSITIVE_INFINITY ? 1 : 0; // 1 direct, 2 same edge, 3 through nodes
+        List<Entry> starts = entries(s);
+        List<Entry> goals = entries(t);
+        double best = Double.POSITIVE_INFINITY;
+        int kind = 0; // 2 along one connection, 3 through places
         Entry bestStart = null;
         Entry bestGoal = null;
         for (Entry a : starts) {
@@ -555,10 +561,6 @@ public final class HybridPlanner {
             return null;
         }
         List<double[]> path = new ArrayList<>();
-        if (kind == 1) {
-            appendGrid(path, fromStart.path(t.cell), s, t, false);
-            return path;
-        }
         Entry a = kind == 2 ? bestStart : null;
         if (kind == 3) {
             // walk back from the best node to the entry that started its route
@@ -570,7 +572,7 @@ public final class HybridPlanner {
                 v = edgeU[e] == v ? edgeV[e] : edgeU[e];
             }
             a = startVia[v];
-            appendGrid(path, fromStart.path(a.cell), s, null, false);
+            appendFromStart(path, s);
             path.add(new double[] {a.qx, a.qy});
             appendAlong(path, a.edge, a.segment, v == edgeV[a.edge]);
             for (int i = edges.size() - 1; i >= 0; i--) {
@@ -581,11 +583,11 @@ public final class HybridPlanner {
             }
             Entry b = goalVia[bestNode];
             appendAlongTo(path, b, bestNode == edgeU[b.edge]);
-            appendGrid(path, fromGoal.path(b.cell), t, null, true);
+            appendToGoal(path, t);
             return dedupe(path);
         }
         Entry b = bestGoal;
-        appendGrid(path, fromStart.path(a.cell), s, null, false);
+        appendFromStart(path, s);
         path.add(new double[] {a.qx, a.qy});
         double[] xy = edgeXY[a.edge];
         if (a.arc <= b.arc) {
@@ -598,7 +600,7 @@ public final class HybridPlanner {
             }
         }
         path.add(new double[] {b.qx, b.qy});
-        appendGrid(path, fromGoal.path(b.cell), t, null, true);
+        appendToGoal(path, t);
         return dedupe(path);
     }
 
@@ -621,25 +623,22 @@ public final class HybridPlanner {
         return Math.hypot(nodeX[v] - t.x, nodeY[v] - t.y);
     }
 
-    /**
-     * Appends a local grid path: from the endpoint to the path's last cell, or (reversed) from the path's last
-     * cell to the endpoint. With {@code to} set, the path runs from one endpoint to the other.
-     */
-    private void appendGrid(List<double[]> path, int[] cells, Endpoint from, Endpoint to, boolean reversed) {
-        if (!reversed) {
-            path.add(new double[] {from.x, from.y});
-            for (int i = 1; i < cells.length - (to != null ? 1 : 0); i++) {
-                path.add(centre(cells[i]));
-            }
-            if (to != null) {
-                path.add(new double[] {to.x, to.y});
-            }
-        } else {
-            for (int i = cells.length - 1; i >= 1; i--) {
-                path.add(centre(cells[i]));
-            }
-            path.add(new double[] {from.x, from.y});
+    /** Appends the start and the grid path from it to its roadmap cell (whose centre ends the part). */
+    private void appendFromStart(List<double[]> path, Endpoint s) {
+        int[] cells = toRoadmap.path(s.cell);
+        path.add(new double[] {s.x, s.y});
+        for (int i = cells.length - 2; i >= 0; i--) {
+            path.add(centre(cells[i]));
         }
+    }
+
+    /** Appends the grid path from the goal's roadmap cell to the goal, then the goal. */
+    private void appendToGoal(List<double[]> path, Endpoint t) {
+        int[] cells = toRoadmap.path(t.cell);
+        for (int i = 0; i < cells.length - 1; i++) {
+            path.add(centre(cells[i]));
+        }
+        path.add(new double[] {t.x, t.y});
     }
 
     /** From an entry point on segment k of edge e to the edge's end (v) or start (u). */
@@ -738,6 +737,59 @@ public final class HybridPlanner {
             i = lo;
         }
         return out;
+    }
+
+    /**
+     * Pulls the path taut: long segments are split into pieces of at most a metre (so that the path can bend where
+     * it must), then every inner vertex is moved, in a few passes, as far as it can go toward the chord of its two
+     * neighbours while both of its segments stay free (bisection on the way there). Shortcuts alone keep the
+     * roadmap's vertices, which run down the middle of the free space; this lets the path hug the corners.
+     */
+    private List<double[]> tighten(List<double[]> path) {
+        List<double[]> p = new ArrayList<>();
+        for (int i = 0; i < path.size(); i++) {
+            double[] b = path.get(i);
+            if (i > 0) {
+                double[] a = path.get(i - 1);
+                int pieces = (int) Math.ceil(Math.hypot(b[0] - a[0], b[1] - a[1]) / TIGHTEN_PIECE_METERS);
+                for (int k = 1; k < pieces; k++) {
+                    double t = (double) k / pieces;
+                    p.add(new double[] {a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])});
+                }
+            }
+            p.add(b.clone());
+        }
+        for (int pass = 0; pass < TIGHTEN_PASSES; pass++) {
+            for (int i = 1; i + 1 < p.size(); i++) {
+                double[] a = p.get(i - 1);
+                double[] v = p.get(i);
+                double[] b = p.get(i + 1);
+                double dx = b[0] - a[0];
+                double dy = b[1] - a[1];
+                double len2 = dx * dx + dy * dy;
+                double t = len2 == 0 ? 0 : Math.max(0, Math.min(1, ((v[0] - a[0]) * dx + (v[1] - a[1]) * dy) / len2));
+                double mx = a[0] + t * dx;
+                double my = a[1] + t * dy;
+                double lo = 0;
+                double hi = 1;
+                double[] best = v;
+                for (int k = 0; k < 8; k++) {
+                    double mid = k == 0 ? 1 : (lo + hi) / 2;
+                    double[] c = {v[0] + mid * (mx - v[0]), v[1] + mid * (my - v[1])};
+                    if (segmentFree(a, c) && segmentFree(c, b)) {
+                        best = c;
+                        lo = mid;
+                        if (k == 0) {
+                            break;
+                        }
+                    } else {
+                        hi = mid;
+                    }
+                }
+                p.set(i, best);
+            }
+        }
+        return p;
     }
 
     // ---------------------------------------------------------------- cells and segments
