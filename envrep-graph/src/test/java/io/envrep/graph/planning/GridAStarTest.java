@@ -150,6 +150,30 @@ class GridAStarTest {
         assertEquals(0.0, same.lengthMeters());
     }
 
+    /**
+     * A 10^7-cell map: the planner's state is primitive arrays made once, so a query allocates only its result
+     * (an object per path cell), never an object per map cell.
+     */
+    @Test
+    void tenMillionCells_queryAllocatesOnlyItsPath() {
+        int side = 3200;
+        OccupancyGrid grid = OccupancyGrid.builder(GridGeometry.of(side, side, 0.05)).fill(CellState.FREE)
+                .fillRectangle(new Cell(100, 100), new Cell(side - 101, side / 2), CellState.OCCUPIED).build();
+        GridAStar planner = GridAStar.of(grid);
+        planner.plan(new Cell(0, 0), new Cell(1, 1));
+        com.sun.management.ThreadMXBean threads =
+                (com.sun.management.ThreadMXBean) java.lang.management.ManagementFactory.getThreadMXBean();
+        long before = threads.getCurrentThreadAllocatedBytes();
+        GridPath p = planner.plan(new Cell(side / 2, 0), new Cell(side / 2, side - 1));
+        long allocated = threads.getCurrentThreadAllocatedBytes() - before;
+        assertTrue(p.found());
+        assertTrue(p.expandedCells() > 100_000, "the search goes round the block: " + p.expandedCells());
+        // about 100 bytes per path cell (Cell, WorldPoint, list slots) and the heap's growth; 16 bytes per map
+        // cell would be 164 MB
+        assertTrue(allocated < 50L * p.cells().size() * 10 + 32_000_000L, "allocated " + allocated + " bytes for "
+                + p.cells().size() + " path cells");
+    }
+
     private static void assertValidPath(GridPath p, int[] cost, int cols) {
         for (int i = 0; i < p.cells().size(); i++) {
             Cell c = p.cells().get(i);
