@@ -39,7 +39,7 @@ import org.jgrapht.Graph;
  * goal is unreachable in the free space.
  *
  * <p>Queries on one planner are serialised (synchronized); the search state and the flood are primitive arrays of
- * about 30 bytes per cell, allocated once. A query costs the roadmap search, the two grid paths to the roadmap and
+ * about 35 bytes per cell, allocated once. A query costs the roadmap search, the two grid paths to the roadmap and
  * the collision checks of the shortening, not a grid search over the map.
  */
 public final class HybridPlanner {

@@ -67,6 +67,21 @@ class VoronoiRoadmapTest {
      * On seeded random maps: the roadmap has exactly one connected piece per 8-connected region of the free
      * configuration space, and every polyline segment lies in free closed cells.
      */
+    /** Two rooms joined by a door: the roadmap crosses it only when the robot fits through. */
+    @Test
+    void door_isCrossedOnlyWhenTheRobotFits() {
+        for (int doorCells : new int[] {5, 15}) {
+            OccupancyGrid.Builder b = box(60, 121);
+            b.fillRectangle(new Cell(0, 60), new Cell(59, 60), CellState.OCCUPIED);
+            b.fillRectangle(new Cell(30 - doorCells / 2, 60), new Cell(30 + doorCells / 2, 60), CellState.FREE);
+            // radius 0.2 m = 4 cells: the door's middle cell is doorCells / 2 + 1 cells from the jambs, and must be
+            // at least 4 + sqrt(2)/2 cells clear (conservative free space)
+            TopologicalMap map = VoronoiRoadmap.build(b.build(), VoronoiRoadmap.Options.ofRadius(0.2)).map();
+            int pieces = new ConnectivityInspector<>(map.graph()).connectedSets().size();
+            assertEquals(doorCells == 5 ? 2 : 1, pieces, "door of " + doorCells + " cells");
+        }
+    }
+
     @Test
     void randomMaps_roadmapFollowsTheTopologyOfTheFreeSpace() {
         Random random = new Random(424242);
