@@ -8,7 +8,7 @@ import java.util.Arrays;
  * 8-connected foreground components nor the 4-connected background around them), except anchored end points.
  * The result is one cell thin, has the topology of the foreground (so each free component stays connected and
  * keeps a loop around every island) and keeps the branches that end in an anchor. O(n log n) for n foreground
- * cells.
+ * cells (a bucket queue on the integer squared distances).
  */
 final class Thinning {
 
@@ -26,27 +26,21 @@ final class Thinning {
      * @param rows     rows
      * @param cols     columns
      * @param fg       1 for foreground, 0 for background; thinned in place
-     * @param priority per cell the order key (squared distance to the obstacles); smaller goes first
+     * @param priority per cell the order key (squared distance to the obstacles, {@code >= 0}); smaller first
      * @param anchor   per cell whether it is a medial cell to keep when it is an end point
      */
-    static void thin(int rows, int cols, byte[] fg, long[] priority, boolean[] anchor) {
+    static void thin(int rows, int cols, byte[] fg, int[] priority, boolean[] anchor) {
         int n = rows * cols;
         boolean[] queued = new boolean[n];
-        long[] heap = new long[1024];
-        int size = 0;
+        BucketQueue queue = new BucketQueue(priority, fg);
         for (int i = 0; i < n; i++) {
             if (fg[i] != 0 && touchesBackground(rows, cols, fg, i)) {
                 queued[i] = true;
-                if (size == heap.length) {
-                    heap = Arrays.copyOf(heap, size * 2);
-                }
-                size = push(heap, size, priority[i] << 32 | i);
+                queue.push(i);
             }
         }
-        while (size > 0) {
-            long top = heap[0];
-            size = pop(heap, size);
-            int p = (int) (top & 0xFFFFFFFFL);
+        int p;
+        while ((p = queue.pop()) >= 0) {
             queued[p] = false;
             if (fg[p] == 0) {
                 continue;
@@ -65,13 +59,74 @@ final class Thinning {
                     int q = nr * cols + nc;
                     if (fg[q] != 0 && !queued[q]) {
                         queued[q] = true;
-                        if (size == heap.length) {
-                            heap = Arrays.copyOf(heap, size * 2);
-                        }
-                        size = push(heap, size, priority[q] << 32 | q);
+                        queue.push(q);
                     }
                 }
             }
+        }
+    }
+
+    /**
+     * A monotone-ish bucket queue on small integer priorities (squared distances in cells): one stack of cells per
+     * priority and a cursor that moves back when a cell of lower priority is pushed. O(1) per push and pop plus the
+     * cursor's moves, against O(log n) for a heap, which made the thinning three quarters of the roadmap build.
+     */
+    private static final class BucketQueue {
+        private final int[] priority;
+        private final int[][] buckets;
+        private final int[] sizes;
+        private final long[] nonEmpty;
+        private int cursor;
+
+        BucketQueue(int[] priority, byte[] fg) {
+            this.priority = priority;
+            int max = 0;
+            for (int i = 0; i < priority.length; i++) {
+                if (fg[i] != 0) {
+                    max = Math.max(max, priority[i]);
+                }
+            }
+            // "no obstacle" (Integer.MAX_VALUE) shares the last bucket: every cell is then equally far
+            int size = (int) Math.min(max, 1 << 26) + 1;
+            buckets = new int[size][];
+            sizes = new int[size];
+            nonEmpty = new long[(size + 63) >>> 6];
+        }
+
+        private int bucket(int cell) {
+            return Math.min(priority[cell], buckets.length - 1);
+        }
+
+        void push(int cell) {
+            int b = bucket(cell);
+            int[] stack = buckets[b];
+            if (stack == null) {
+                stack = buckets[b] = new int[8];
+            } else if (sizes[b] == stack.length) {
+                stack = buckets[b] = Arrays.copyOf(stack, stack.length * 2);
+            }
+            stack[sizes[b]++] = cell;
+            nonEmpty[b >>> 6] |= 1L << b;
+            cursor = Math.min(cursor, b);
+        }
+
+        /** The next cell of least priority, or -1 when empty (empty buckets are skipped 64 at a time). */
+        int pop() {
+            int w = cursor >>> 6;
+            long bits = w < nonEmpty.length ? nonEmpty[w] & (-1L << cursor) : 0;
+            while (bits == 0) {
+                if (++w >= nonEmpty.length) {
+                    cursor = sizes.length;
+                    return -1;
+                }
+                bits = nonEmpty[w];
+            }
+            cursor = (w << 6) + Long.numberOfTrailingZeros(bits);
+            int cell = buckets[cursor][--sizes[cursor]];
+            if (sizes[cursor] == 0) {
+                nonEmpty[w] &= ~(1L << cursor);
+            }
+            return cell;
         }
     }
 
@@ -147,43 +202,5 @@ final class Thinning {
         int dr = Math.abs(DR[k] - DR[j]);
         int dc = Math.abs(DC[k] - DC[j]);
         return eight ? dr <= 1 && dc <= 1 : dr + dc == 1;
-    }
-
-    private static int push(long[] heap, int size, long key) {
-        int i = size;
-        while (i > 0) {
-            int parent = (i - 1) >>> 1;
-            if (heap[parent] <= key) {
-                break;
-            }
-            heap[i] = heap[parent];
-            i = parent;
-        }
-        heap[i] = key;
-        return size + 1;
-    }
-
-    private static int pop(long[] heap, int size) {
-        int n = size - 1;
-        long last = heap[n];
-        int i = 0;
-        while (true) {
-            int child = 2 * i + 1;
-            if (child >= n) {
-                break;
-            }
-            if (child + 1 < n && heap[child + 1] < heap[child]) {
-                child++;
-            }
-            if (heap[child] >= last) {
-                break;
-            }
-            heap[i] = heap[child];
-            i = child;
-        }
-        if (n > 0) {
-            heap[i] = last;
-        }
-        return n;
     }
 }

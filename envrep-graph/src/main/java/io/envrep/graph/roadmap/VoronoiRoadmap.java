@@ -40,7 +40,7 @@ import java.util.Objects;
  * clearance); connections: the skeleton runs between them. Dead-end connections shorter than
  * {@link Options#minDeadEndMeters()} are dropped and places left with two connections merged into one.</li>
  * </ol>
- * O(n log n) for n free cells. Every polyline point is the centre of a free configuration-space cell, and
+ * About O(n) for n cells. Every polyline point is the centre of a free configuration-space cell, and
  * consecutive points are 8-neighbours (or cells of one place's cluster).
  */
 public final class VoronoiRoadmap {
@@ -126,11 +126,7 @@ public final class VoronoiRoadmap {
             fg[i] = codes[i] == freeCode ? (byte) 1 : 0;
         }
         boolean[] anchor = medialCells(rows, cols, fg, feature, Math.cos(Math.toRadians(options.minSeparationDegrees())));
-        long[] priority = new long[n];
-        for (int i = 0; i < n; i++) {
-            priority[i] = squared[i];
-        }
-        Thinning.thin(rows, cols, fg, priority, anchor);
+        Thinning.thin(rows, cols, fg, squared, anchor);
         int count = 0;
         for (byte b : fg) {
             count += b;
