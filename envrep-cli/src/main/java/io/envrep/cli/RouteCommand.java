@@ -43,8 +43,8 @@ import picocli.CommandLine.Spec;
             "On a map (.yaml, .npy, .csv, .json): a path for a disc robot of --radius between two world points, by "
                 + "grid A*, the roadmap, or the hybrid planner (default: roadmap route, grid joins, shortcuts). "
                 + "--queries answers many x0,y0,x1,y1 lines, one JSON object per line.",
-            "Exit code 1 when there is no route, 3 for bad data (unknown ids, points outside the map or in an "
-                + "obstacle with no free cell within --repair)."})
+            "Exit code 1 when there is no route (nothing is written), 3 for bad data (unknown ids, points outside the "
+                + "map or in an obstacle with no free cell within --repair)."})
 final class RouteCommand implements Callable<Integer> {
 
     @Spec
@@ -59,7 +59,7 @@ final class RouteCommand implements Callable<Integer> {
     @Option(names = "--to", paramLabel = "ID|X,Y", description = "the goal: a place id, or x,y in metres on a map")
     private String to;
 
-    @Option(names = "--algorithm", defaultValue = "DIJKSTRA", paramLabel = "NAME",
+    @Option(names = "--algorithm", paramLabel = "NAME",
             description = "graphs: dijkstra (default), a_star (Euclidean heuristic; needs weights >= lengths), "
                     + "bidirectional_dijkstra or contraction_hierarchy")
     private TopologicalMap.Algorithm algorithm;
@@ -67,7 +67,7 @@ final class RouteCommand implements Callable<Integer> {
     @Option(names = "--radius", paramLabel = "METRES", description = "maps: the robot radius in metres (required)")
     private Double radius;
 
-    @Option(names = "--planner", defaultValue = "HYBRID", paramLabel = "NAME",
+    @Option(names = "--planner", paramLabel = "NAME",
             description = "maps: grid (A* through cell centres), roadmap, or hybrid (default)")
     private HybridPlanner.Mode planner;
 
@@ -79,9 +79,9 @@ final class RouteCommand implements Callable<Integer> {
             description = "maps: answer every line x0,y0,x1,y1 of this file, one JSON object per line")
     private Path queries;
 
-    @Option(names = "--repair", defaultValue = "1.0", paramLabel = "METRES",
+    @Option(names = "--repair", paramLabel = "METRES",
             description = "maps: move a start or goal that is not free by at most this much (default 1.0)")
-    private double repair;
+    private Double repair;
 
     @Option(names = "--picture", paramLabel = "FILE.png", description = "maps: draw the roadmap and the path")
     private Path picture;
@@ -102,6 +102,14 @@ final class RouteCommand implements Callable<Integer> {
     }
 
     private Integer onGraph() throws Exception {
+        for (Object mapOnly : new Object[] {radius, planner, roadmapFile, queries, repair, picture}) {
+            if (mapOnly != null) {
+                throw new ParameterException(spec.commandLine(), "--radius, --planner, --roadmap, --queries, "
+                        + "--repair and --picture are for maps; " + input + " is a graph");
+            }
+        }
+        TopologicalMap.Algorithm algorithm = this.algorithm == null ? TopologicalMap.Algorithm.DIJKSTRA
+                : this.algorithm;
         if (from == null || to == null) {
             throw new ParameterException(spec.commandLine(), "--from and --to: both place ids are required");
         }
@@ -137,6 +145,12 @@ final class RouteCommand implements Callable<Integer> {
     }
 
     private Integer onMap() throws Exception {
+        if (algorithm != null) {
+            throw new ParameterException(spec.commandLine(), "--algorithm is for graphs (.geojson); on a map choose "
+                    + "--planner grid|roadmap|hybrid");
+        }
+        HybridPlanner.Mode planner = this.planner == null ? HybridPlanner.Mode.HYBRID : this.planner;
+        double repair = this.repair == null ? 1.0 : this.repair;
         if (radius == null || !Double.isFinite(radius) || radius < 0) {
             throw new ParameterException(spec.commandLine(), "--radius: a finite robot radius in metres >= 0 is "
                     + "required on a map, got " + radius);
@@ -194,15 +208,11 @@ final class RouteCommand implements Callable<Integer> {
             last = p;
             results.add(toJson(p, ms));
         }
-        if (picture != null) {
+        if (picture != null && allFound) {
             PlannedPath drawn = last;
-            OccupancyGrid free = io.envrep.core.inflation.DiscInflation.inflate(grid,
-                    new io.envrep.core.inflation.DiscInflation.Options(radius,
-                            io.envrep.core.inflation.CollisionRule.OPEN, true),
-                    io.envrep.core.distance.UnknownCells.OCCUPIED);
-            new AtomicOutputs().add(picture, o -> GridPictures.writePng(RoutePictures.draw(grid, free,
-                    planner == HybridPlanner.Mode.GRID ? null : roadmap, drawn.points()), o))
-                    .refuseOverwriting(loaded.files()).commit();
+            TopologicalMap shown = planner == HybridPlanner.Mode.GRID ? null : roadmap;
+            new AtomicOutputs().add(picture, o -> GridPictures.writePng(RoutePictures.draw(grid, hybrid.freeSpace(),
+                    shown, drawn.points()), o)).refuseOverwriting(loaded.files()).commit();
         }
         PrintWriter out = spec.commandLine().getOut();
         ObjectMapper mapper = new ObjectMapper();

@@ -129,4 +129,26 @@ class RouteCommandTest {
         assertEquals(2, DemoCommandTest.run("navgrid", wkt.toString(), "--radius", "0.3", "--out",
                 dir.resolve("p3.json").toString()).code(), "geometry needs --field");
     }
+
+    @Test
+    void routeOnAMap_withoutAWay_exits1AndWritesNothing() throws IOException {
+        // two rooms split by a wall, as a seed CSV map (1 = occupied)
+        StringBuilder csv = new StringBuilder();
+        for (int r = 0; r < 20; r++) {
+            for (int c = 0; c < 40; c++) {
+                csv.append(c > 0 ? "," : "").append(c == 19 || c == 20 ? 1 : 0);
+            }
+            csv.append('\n');
+        }
+        Path map = dir.resolve("split.csv");
+        Files.writeString(map, csv.toString());
+        Path png = dir.resolve("route.png");
+        DemoCommandTest.Result r = DemoCommandTest.run("route", map.toString(), "--resolution", "0.05", "--radius",
+                "0.05", "--from", "0.3,0.5", "--to", "1.7,0.5", "--picture", png.toString(), "--json");
+        assertEquals(1, r.code(), r.err());
+        assertTrue(r.err().contains("no route"), r.err());
+        assertTrue(!Files.exists(png), "no picture of a route that does not exist");
+        assertEquals(2, DemoCommandTest.run("route", map.toString(), "--resolution", "0.05", "--radius", "0.05",
+                "--from", "0.3,0.5", "--to", "1.7,0.5", "--algorithm", "a_star").code(), "--algorithm is for graphs");
+    }
 }

@@ -23,7 +23,7 @@ import org.jgrapht.nio.json.JSONExporter;
 /**
  * Writes topological maps with JGraphT's exporters (jgrapht-io) as GraphML, DOT or JSON. Vertices are identified
  * by the place id and carry {@code x}, {@code y} (metres), {@code name} and {@code clearance} (metres, when
- * known); edges carry {@code weight}, {@code length} and {@code clearance}. Polylines are not written in these
+ * known and finite); edges carry {@code weight}, {@code length} and {@code clearance} (when known and finite). Polylines are not written in these
  * formats (use {@link Nav2RouteGeoJson} for the full geometry).
  */
 public final class GraphExport {
@@ -92,7 +92,7 @@ public final class GraphExport {
             if (!p.name().isEmpty()) {
                 a.put(dot ? "label" : "name", DefaultAttribute.createAttribute(p.name()));
             }
-            if (!Double.isNaN(p.clearanceMeters())) {
+            if (Double.isFinite(p.clearanceMeters())) {
                 a.put("clearance", DefaultAttribute.createAttribute(p.clearanceMeters()));
             }
             if (dot) {
@@ -107,7 +107,7 @@ public final class GraphExport {
                 a.put("weight", DefaultAttribute.createAttribute(c.weight()));
             }
             a.put("length", DefaultAttribute.createAttribute(c.lengthMeters()));
-            if (!Double.isNaN(c.clearanceMeters())) {
+            if (Double.isFinite(c.clearanceMeters())) {
                 a.put("clearance", DefaultAttribute.createAttribute(c.clearanceMeters()));
             }
             return a;

@@ -24,7 +24,8 @@ import org.jgrapht.Graph;
  * DIRECTED connections (properties {@code startid}, {@code endid}, optional {@code cost}; a missing cost is the
  * Euclidean length between the two places, nav2's DistanceScorer). A connection's line coordinates become its
  * polyline (nav2's own files have two points per line; envrep's roadmaps write the whole path). envrep adds an
- * optional {@code clearance} property in metres to places and connections; other properties are ignored.
+ * optional {@code clearance} property in metres to places and connections (left out when unknown or infinite,
+ * JSON has no infinity); other properties are ignored.
  */
 public final class Nav2RouteGeoJson {
 
@@ -70,10 +71,11 @@ public final class Nav2RouteGeoJson {
                     throw new IllegalArgumentException(source + ": feature " + i + ": a Point needs coordinates [x, y]");
                 }
                 String name = props.path("name").asText("");
+                double clearance = optionalNumber(props, "clearance", source, i);
                 WorldPoint p;
                 try {
                     p = new WorldPoint(c.get(0).asDouble(), c.get(1).asDouble());
-                    b.add(new Place(id, name, p, optionalNumber(props, "clearance", source, i)));
+                    b.add(new Place(id, name, p, clearance));
                 } catch (IllegalArgumentException e) {
                     throw new IllegalArgumentException(source + ": feature " + i + ": " + e.getMessage());
                 }
@@ -100,9 +102,10 @@ public final class Nav2RouteGeoJson {
                         + costNode);
             }
             double cost = costNode != null ? costNode.asDouble() : Math.hypot(a.x() - c.x(), a.y() - c.y());
+            List<WorldPoint> line = polyline(edges.get(k).path("geometry"), source, i);
+            double clearance = optionalNumber(props, "clearance", source, i);
             try {
-                b.connect(from, to, cost, polyline(edges.get(k).path("geometry"), source, i),
-                        optionalNumber(props, "clearance", source, i));
+                b.connect(from, to, cost, line, clearance);
             } catch (IllegalArgumentException e) {
                 throw new IllegalArgumentException(source + ": feature " + i + ": " + e.getMessage());
             }
@@ -131,7 +134,7 @@ public final class Nav2RouteGeoJson {
             ObjectNode props = f.putObject("properties");
             props.put("id", p.id());
             props.put("frame", "map");
-            if (!Double.isNaN(p.clearanceMeters())) {
+            if (Double.isFinite(p.clearanceMeters())) {
                 props.put("clearance", p.clearanceMeters());
             }
             if (!p.name().isEmpty()) {
@@ -198,7 +201,7 @@ public final class Nav2RouteGeoJson {
         props.put("startid", s.id());
         props.put("endid", t.id());
         props.put("cost", c.weight());
-        if (!Double.isNaN(c.clearanceMeters())) {
+        if (Double.isFinite(c.clearanceMeters())) {
             props.put("clearance", c.clearanceMeters());
         }
         ObjectNode geometry = f.putObject("geometry");

@@ -9,6 +9,7 @@ import io.envrep.core.grid.CellState;
 import io.envrep.core.grid.GridGeometry;
 import io.envrep.core.grid.OccupancyGrid;
 import io.envrep.core.grid.WorldPoint;
+import io.envrep.core.inflation.CollisionRule;
 import io.envrep.core.inflation.DiscInflation;
 import java.io.IOException;
 import java.io.Writer;
@@ -22,8 +23,10 @@ import java.util.Optional;
  * from the field origin, with {@code ceil(size / nodeSize)} rows and columns, as PathPlanner reads it.
  *
  * <p>PathPlanner wants a node free only where the robot's centre may be, so the robot radius is applied here (its
- * users paint that buffer by hand): a node is an obstacle unless every map cell it overlaps is free after disc
- * inflation by the radius ({@code sdf >= r}, unknown cells as obstacles); nodes outside the map are obstacles.
+ * users paint that buffer by hand): a node is an obstacle unless every map cell it overlaps is free after
+ * conservative disc inflation by the radius ({@code sdf >= r + √2/2·Δ}, unknown cells as obstacles: every point of
+ * such a cell is at least r from every obstacle cell centre); nodes beyond the map are obstacles. Cells are found
+ * by sampling each node at half-cell spacing, which finds every overlapped cell of a map without yaw.
  */
 public final class PathPlannerNavGrid {
 
@@ -62,25 +65,28 @@ public final class PathPlannerNavGrid {
                         + nodeSize + ", field " + fieldX + " x " + fieldY);
             }
         }
-        long rows = (long) Math.ceil(fieldY / nodeSize);
-        long cols = (long) Math.ceil(fieldX / nodeSize);
+        // whole nodes, with 1e-9 of a node of slack so that 0.9 m at 0.3 m is 3 nodes, not 4
+        long rows = (long) Math.ceil(fieldY / nodeSize - 1e-9);
+        long cols = (long) Math.ceil(fieldX / nodeSize - 1e-9);
         if (rows * cols > 100_000_000L) {
             throw new IllegalArgumentException("a navigation grid of " + rows + " x " + cols + " nodes is too large "
                     + "(at most 10^8); use a larger node size");
         }
-        OccupancyGrid free = DiscInflation.inflate(grid, DiscInflation.Options.ofRadius(radiusMeters),
-                UnknownCells.OCCUPIED);
+        OccupancyGrid free = DiscInflation.inflate(grid, new DiscInflation.Options(radiusMeters, CollisionRule.OPEN,
+                true), UnknownCells.OCCUPIED);
         GridGeometry geo = grid.geometry();
         boolean[][] obstacle = new boolean[(int) rows][(int) cols];
-        // sample each node square at spacing at most half a map cell, so every overlapped cell is seen
+        // sample each node's half-open square [j, j + 1) x [i, i + 1) (in nodes) at spacing at most half a map
+        // cell, edges included (the far ones a billionth of a node inside), so that every cell it overlaps is seen
         int samples = Math.max(2, (int) Math.ceil(2 * nodeSize / geo.resolution()) + 1);
+        double last = 1 - 1e-9;
         for (int i = 0; i < rows; i++) {
             for (int j = 0; j < cols; j++) {
                 boolean blocked = false;
                 for (int a = 0; a < samples && !blocked; a++) {
-                    double y = Math.min((i + (double) a / (samples - 1)) * nodeSize, fieldY);
+                    double y = (i + last * a / (samples - 1)) * nodeSize;
                     for (int b = 0; b < samples && !blocked; b++) {
-                        double x = Math.min((j + (double) b / (samples - 1)) * nodeSize, fieldX);
+                        double x = (j + last * b / (samples - 1)) * nodeSize;
                         Optional<Cell> c = geo.worldToCell(new WorldPoint(x, y));
                         blocked = c.isEmpty() || free.state(c.get().row(), c.get().col()) != CellState.FREE;
                     }

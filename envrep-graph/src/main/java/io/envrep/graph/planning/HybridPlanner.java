@@ -34,9 +34,10 @@ import org.jgrapht.Graph;
  * ({@link Mode#HYBRID}). Every segment of the
  * result lies in the free configuration space: the cells left free by conservative disc inflation
  * ({@code sdf >= r + √2/2·Δ}, unknown cells are obstacles), so that every point of the path is at least r from
- * every obstacle cell centre. Roadmap connections with a segment outside it are not used. When the roadmap gives
- * no route (a foreign roadmap that misses a region) the planner falls back to grid A*, so "no route" means the
- * goal is unreachable in the free space.
+ * every obstacle cell centre; every segment of a result is checked. Roadmap connections with a segment outside
+ * it are not used. When the roadmap gives no route (a foreign roadmap that misses a region, or a one-way roadmap
+ * whose connections at the nearest roadmap cell lead away) the planner falls back to grid A*, which ignores the
+ * roadmap's directions; so "no route" means the goal is unreachable in the free space.
  *
  * <p>Queries on one planner are serialised (synchronized); the search state and the flood are primitive arrays of
  * about 35 bytes per cell, allocated once. A query costs the roadmap search, the two grid paths to the roadmap and
@@ -95,6 +96,7 @@ public final class HybridPlanner {
     private static final int TIGHTEN_PASSES = 4;
 
     private final GridGeometry geo;
+    private final OccupancyGrid freeSpace;
     private final int cols;
     private final double res;
     private final byte[] free;
@@ -124,6 +126,7 @@ public final class HybridPlanner {
 
     private HybridPlanner(OccupancyGrid grid, OccupancyGrid freeSpace, TopologicalMap roadmap, Options options) {
         this.geo = grid.geometry();
+        this.freeSpace = freeSpace;
         this.cols = geo.cols();
         this.res = geo.resolution();
         this.options = options;
@@ -159,8 +162,9 @@ public final class HybridPlanner {
                 rejected++;
             }
         }
-        usable.sort((a, b) -> Long.compare(g.getEdgeSource(a).id() * 31 + g.getEdgeTarget(a).id(),
-                g.getEdgeSource(b).id() * 31 + g.getEdgeTarget(b).id()));
+        // a fixed order (by end ids, then length) so that ties between routes break the same way on every run
+        usable.sort(java.util.Comparator.<Connection>comparingLong(c -> g.getEdgeSource(c).id())
+                .thenComparingLong(c -> g.getEdgeTarget(c).id()).thenComparingDouble(Connection::lengthMeters));
         this.unusable = rejected;
         int m = usable.size();
         edgeU = new int[m];
@@ -243,6 +247,8 @@ public final class HybridPlanner {
      * @throws IllegalArgumentException if the roadmap's free space does not have the grid's geometry
      */
     public static HybridPlanner of(OccupancyGrid grid, VoronoiRoadmap roadmap, double repairMeters) {
+        Objects.requireNonNull(grid, "grid");
+        Objects.requireNonNull(roadmap, "roadmap");
         if (!roadmap.freeSpace().geometry().equals(grid.geometry())) {
             throw new IllegalArgumentException("the roadmap was built on a grid of another geometry: "
                     + roadmap.freeSpace().geometry() + ", not " + grid.geometry());
@@ -261,10 +267,21 @@ public final class HybridPlanner {
      * @return the planner
      */
     public static HybridPlanner of(OccupancyGrid grid, TopologicalMap roadmap, Options options) {
+        Objects.requireNonNull(grid, "grid");
+        Objects.requireNonNull(roadmap, "roadmap");
         Objects.requireNonNull(options, "options");
         OccupancyGrid freeSpace = DiscInflation.inflate(grid,
                 new DiscInflation.Options(options.radiusMeters(), CollisionRule.OPEN, true), UnknownCells.OCCUPIED);
         return new HybridPlanner(grid, freeSpace, roadmap, options);
+    }
+
+    /**
+     * The free configuration space the planner works in (FREE cells: the robot's centre may be there).
+     *
+     * @return the conservatively inflated grid
+     */
+    public OccupancyGrid freeSpace() {
+        return freeSpace;
     }
 
     /**
@@ -325,6 +342,12 @@ public final class HybridPlanner {
             if (path != null && mode == Mode.HYBRID) {
                 path = shortcut(tighten(shortcut(path)));
             }
+        }
+        if (path != null && !allFree(path)) {
+            // every segment is checked, not only the shortcuts: a part that is free by construction (a grid path,
+            // a foot point beside a checked cell centre) is confirmed here, and a roadmap part that is not (which
+            // would be a bug) gives way to the grid path
+            path = gridPath(s, t);
         }
         if (path == null) {
             return PlannedPath.none(s.moved, t.moved);
@@ -793,6 +816,15 @@ public final class HybridPlanner {
     }
 
     // ---------------------------------------------------------------- cells and segments
+
+    private boolean allFree(List<double[]> path) {
+        for (int i = 1; i < path.size(); i++) {
+            if (!segmentFree(path.get(i - 1), path.get(i))) {
+                return false;
+            }
+        }
+        return true;
+    }
 
     private boolean segmentFree(double[] a, double[] b) {
         return segmentFree(a[0], a[1], b[0], b[1]);

@@ -2,8 +2,11 @@ package io.envrep.graph.planning;
 
 /**
  * Walks the cells a segment passes through (Amanatides-Woo), treating cells as closed squares: where the segment
- * crosses a grid corner exactly it steps diagonally, so the two cells that only touch the corner are not visited
- * (every point of the segment still lies in a visited closed cell). Core's {@code RayTracer} uses half-open cells
+ * crosses a grid corner it steps diagonally, so the two cells that only touch the corner are not visited (every
+ * point of the segment still lies in a visited closed cell). "At a corner" allows a relative 1e-9 of the segment's
+ * extent in cells: a cell centre that went through world coordinates is rarely exactly {@code c + 0.5} again, and
+ * without the allowance most diagonal steps between centres would visit a side cell. The segment may then clip a
+ * side cell by at most about 1e-9 of a cell, which the clearance guarantees lose. Core's {@code RayTracer} uses half-open cells
  * instead, which would visit one of them; for collision checks on the free configuration space the closed rule is
  * the exact one, because every point of a free closed cell is clear of the obstacles.
  */
@@ -41,8 +44,12 @@ final class SegmentWalk {
         // reached gets +Infinity and is never picked
         double nx = cx == ex ? Double.POSITIVE_INFINITY : sx > 0 ? cx + 1 - x0 : x0 - cx;
         double ny = cy == ey ? Double.POSITIVE_INFINITY : sy > 0 ? cy + 1 - y0 : y0 - cy;
+        double corner = 1e-9 * (adx + ady);
         while (cx != ex || cy != ey) {
             double c = nx == Double.POSITIVE_INFINITY ? 1 : ny == Double.POSITIVE_INFINITY ? -1 : nx * ady - ny * adx;
+            if (Math.abs(c) <= corner && nx != Double.POSITIVE_INFINITY && ny != Double.POSITIVE_INFINITY) {
+                c = 0;
+            }
             if (c <= 0) {
                 cx += sx;
                 nx = cx == ex ? Double.POSITIVE_INFINITY : nx + 1;

@@ -8,7 +8,7 @@ import java.util.Arrays;
  * 8-connected foreground components nor the 4-connected background around them), except anchored end points.
  * The result is one cell thin, has the topology of the foreground (so each free component stays connected and
  * keeps a loop around every island) and keeps the branches that end in an anchor. O(n log n) for n foreground
- * cells (a bucket queue on the integer squared distances).
+ * cells (a sort of their squared distances, then a bucket queue on them).
  */
 final class Thinning {
 
@@ -67,34 +67,49 @@ final class Thinning {
     }
 
     /**
-     * A monotone-ish bucket queue on small integer priorities (squared distances in cells): one stack of cells per
-     * priority and a cursor that moves back when a cell of lower priority is pushed. O(1) per push and pop plus the
-     * cursor's moves, against O(log n) for a heap, which made the thinning three quarters of the roadmap build.
+     * A bucket queue on the distinct priorities (squared distances in cells) of the foreground: one stack of cells
+     * per value, a bitmap of the non-empty ones and a cursor that moves back when a cell of lower priority is
+     * pushed. Memory O(n + distinct values); a push costs a binary search among the values (there are far fewer
+     * of them than cells), a pop skips empty buckets 64 at a time.
      */
     private static final class BucketQueue {
         private final int[] priority;
+        private final int[] values;
         private final int[][] buckets;
         private final int[] sizes;
         private final long[] nonEmpty;
         private int cursor;
 
         BucketQueue(int[] priority, byte[] fg) {
-            this.priority = priority;
-            int max = 0;
-            for (int i = 0; i < priority.length; i++) {
+            // dense ranks of the distinct priorities of the foreground ("no obstacle", Integer.MAX_VALUE, is just
+            // the largest), so that memory is O(distinct values), whatever the distances
+            int count = 0;
+            for (byte b : fg) {
+                count += b;
+            }
+            int[] values = new int[count];
+            int k = 0;
+            for (int i = 0; i < fg.length; i++) {
                 if (fg[i] != 0) {
-                    max = Math.max(max, priority[i]);
+                    values[k++] = priority[i];
                 }
             }
-            // "no obstacle" (Integer.MAX_VALUE) shares the last bucket: every cell is then equally far
-            int size = (int) Math.min(max, 1 << 26) + 1;
-            buckets = new int[size][];
-            sizes = new int[size];
-            nonEmpty = new long[(size + 63) >>> 6];
+            Arrays.sort(values);
+            int distinct = 0;
+            for (int i = 0; i < values.length; i++) {
+                if (i == 0 || values[i] != values[i - 1]) {
+                    values[distinct++] = values[i];
+                }
+            }
+            this.values = Arrays.copyOf(values, distinct);
+            this.priority = priority;
+            buckets = new int[Math.max(1, distinct)][];
+            sizes = new int[buckets.length];
+            nonEmpty = new long[(buckets.length + 63) >>> 6];
         }
 
         private int bucket(int cell) {
-            return Math.min(priority[cell], buckets.length - 1);
+            return Arrays.binarySearch(values, priority[cell]);
         }
 
         void push(int cell) {

@@ -40,7 +40,7 @@ import java.util.Objects;
  * clearance); connections: the skeleton runs between them. Dead-end connections shorter than
  * {@link Options#minDeadEndMeters()} are dropped and places left with two connections merged into one.</li>
  * </ol>
- * About O(n) for n cells. Every polyline point is the centre of a free configuration-space cell, and
+ * O(n log n) for n cells. Every polyline point is the centre of a free configuration-space cell, and
  * consecutive points are 8-neighbours (or cells of one place's cluster).
  */
 public final class VoronoiRoadmap {
@@ -260,15 +260,10 @@ public final class VoronoiRoadmap {
             for (int k = 0; k < clusters.size(); k++) {
                 traceFrom(k, visited, edges);
             }
-            // what is left are loops without junctions (an island in a ring-shaped free region): two places each
+            // what is left are loops without junctions (an island in a ring-shaped free region)
             for (int i = 0; i < n; i++) {
                 if (skel[i] != 0 && cluster[i] < 0 && !visited[i]) {
-                    int k = newCluster(i, false);
-                    List<Edge> loop = new ArrayList<>();
-                    traceFrom(k, visited, loop);
-                    for (Edge e : loop) {
-                        splitLoop(e, edges);
-                    }
+                    traceFrom(newCluster(i, false), visited, edges);
                 }
             }
             return edges;
@@ -337,6 +332,9 @@ public final class VoronoiRoadmap {
                         }
                     }
                     int end = cluster[cur] >= 0 ? cluster[cur] : k;
+                    if (end == k && run.size() < 3) {
+                        continue; // a kink at the cluster's edge, not a loop round an island
+                    }
                     List<Integer> cells = new ArrayList<>(pathInCluster(k, representative.get(k), x));
                     cells.addAll(run);
                     if (cluster[cur] >= 0) {
@@ -345,7 +343,12 @@ public final class VoronoiRoadmap {
                             cells.add(tail.get(i));
                         }
                     }
-                    edges.add(edge(k, end, cells.stream().mapToInt(Integer::intValue).toArray()));
+                    int[] array = cells.stream().mapToInt(Integer::intValue).toArray();
+                    if (end == k) {
+                        splitLoop(k, array, edges); // a loop round an island back to its own place
+                    } else {
+                        edges.add(edge(k, end, array));
+                    }
                 }
             }
         }
@@ -394,15 +397,12 @@ public final class VoronoiRoadmap {
             return path;
         }
 
-        /** Splits a loop edge (both ends at one place) at its middle cell into two connections. */
-        private void splitLoop(Edge e, List<Edge> edges) {
-            if (e.cells.length < 3) {
-                return;
-            }
-            int mid = e.cells.length / 2;
-            int k = newCluster(e.cells[mid], false);
-            edges.add(edge(e.a, k, Arrays.copyOfRange(e.cells, 0, mid + 1)));
-            edges.add(edge(k, e.b, Arrays.copyOfRange(e.cells, mid, e.cells.length)));
+        /** Splits a loop (both ends at place k) at its middle cell into two connections through a new place. */
+        private void splitLoop(int k, int[] cells, List<Edge> edges) {
+            int mid = cells.length / 2;
+            int m = newCluster(cells[mid], false);
+            edges.add(edge(k, m, Arrays.copyOfRange(cells, 0, mid + 1)));
+            edges.add(edge(m, k, Arrays.copyOfRange(cells, mid, cells.length)));
         }
 
         private void forNeighbours(int p, java.util.function.IntConsumer action) {
@@ -428,76 +428,71 @@ public final class VoronoiRoadmap {
             return length;
         }
 
-        /** Drops short dead ends and merges places left with two connections, until nothing changes. */
+        /**
+         * Drops dead ends shorter than the limit that hang from a junction, and merges places left with two
+         * connections into one connection, until nothing changes: a work list over places with per-place
+         * incidence lists, O(places + connections) apart from the polyline copies of the merges.
+         */
         void prune(List<Edge> edges, double minDeadEnd) {
-            boolean changed = true;
-            while (changed) {
-                changed = false;
-                int[] degree = degrees(edges);
-                for (Edge e : edges) {
-                    if (e.removed || e.a == e.b) {
-                        continue;
-                    }
-                    boolean deadA = degree[e.a] == 1 && degree[e.b] >= 3;
-                    boolean deadB = degree[e.b] == 1 && degree[e.a] >= 3;
-                    if ((deadA || deadB) && length(e.cells) < minDeadEnd) {
-                        e.removed = true;
-                        degree[e.a]--;
-                        degree[e.b]--;
-                        changed = true;
-                    }
-                }
-                changed |= mergeDegreeTwo(edges);
+            List<List<Edge>> incident = new ArrayList<>();
+            for (int k = 0; k < clusters.size(); k++) {
+                incident.add(new ArrayList<>());
             }
-            edges.removeIf(e -> e.removed || e.a == e.b);
+            for (Edge e : edges) {
+                incident.get(e.a).add(e);
+                incident.get(e.b).add(e);
+            }
+            ArrayDeque<Integer> work = new ArrayDeque<>();
+            for (int k = 0; k < clusters.size(); k++) {
+                work.add(k);
+            }
+            while (!work.isEmpty()) {
+                int k = work.poll();
+                List<Edge> live = live(incident, k);
+                if (live.size() == 1) {
+                    Edge e = live.get(0);
+                    int other = e.a == k ? e.b : e.a;
+                    if (live(incident, other).size() >= 3 && length(e.cells) < minDeadEnd) {
+                        e.removed = true;
+                        work.add(other);
+                    }
+                } else if (live.size() == 2) {
+                    Edge first = live.get(0);
+                    Edge second = live.get(1);
+                    int from = first.b == k ? first.a : first.b;
+                    int to = second.a == k ? second.b : second.a;
+                    if (from == to) {
+                        continue; // merging would make a loop at one place: keep this place
+                    }
+                    int[] p = first.b == k ? first.cells : reversed(first.cells);
+                    int[] q = second.a == k ? second.cells : reversed(second.cells);
+                    int[] joined = Arrays.copyOf(p, p.length + q.length - 1);
+                    System.arraycopy(q, 1, joined, p.length, q.length - 1);
+                    first.removed = true;
+                    second.removed = true;
+                    Edge merged = edge(from, to, joined);
+                    edges.add(merged);
+                    incident.get(from).add(merged);
+                    incident.get(to).add(merged);
+                    work.add(from);
+                    work.add(to);
+                }
+            }
+            edges.removeIf(e -> e.removed);
         }
 
-        private boolean mergeDegreeTwo(List<Edge> edges) {
-            boolean merged = false;
-            int[] degree = degrees(edges);
-            for (int k = 0; k < clusters.size(); k++) {
-                if (degree[k] != 2) {
-                    continue;
-                }
-                Edge first = null;
-                Edge second = null;
-                for (Edge e : edges) {
-                    if (!e.removed && (e.a == k || e.b == k)) {
-                        if (first == null) {
-                            first = e;
-                        } else {
-                            second = e;
-                        }
-                    }
-                }
-                if (second == null || first.a == first.b || second.a == second.b) {
-                    continue;
-                }
-                int[] p = first.b == k ? first.cells : reversed(first.cells);
-                int[] q = second.a == k ? second.cells : reversed(second.cells);
-                int from = first.b == k ? first.a : first.b;
-                int to = second.a == k ? second.b : second.a;
-                if (from == to) {
-                    continue; // merging would make a loop at one place: keep the place
-                }
-                int[] joined = Arrays.copyOf(p, p.length + q.length - 1);
-                System.arraycopy(q, 1, joined, p.length, q.length - 1);
-                first.removed = true;
-                second.removed = true;
-                edges.add(edge(from, to, joined));
-                degree[k] = 0;
-                merged = true;
-            }
-            return merged;
+        /** The live connections of place k (the removed ones are dropped from its list). */
+        private static List<Edge> live(List<List<Edge>> incident, int k) {
+            List<Edge> list = incident.get(k);
+            list.removeIf(e -> e.removed);
+            return list;
         }
 
         private int[] degrees(List<Edge> edges) {
             int[] degree = new int[clusters.size()];
             for (Edge e : edges) {
-                if (!e.removed) {
-                    degree[e.a]++;
-                    degree[e.b]++;
-                }
+                degree[e.a]++;
+                degree[e.b]++;
             }
             return degree;
         }

@@ -73,6 +73,7 @@ class HybridPlannerTest {
             double radius = RES * (1 + random.nextInt(3));
             VoronoiRoadmap roadmap = VoronoiRoadmap.build(grid, VoronoiRoadmap.Options.ofRadius(radius));
             HybridPlanner planner = HybridPlanner.of(grid, roadmap, 0.5);
+            assertEquals(0, planner.unusableConnections(), "the planner takes every connection of its own roadmap");
             List<WorldPoint> free = new ArrayList<>();
             GridGeometry geo = grid.geometry();
             for (int r = 0; r < geo.rows(); r++) {
@@ -160,5 +161,58 @@ class HybridPlannerTest {
         assertTrue(p.found());
         assertTrue(p.lengthMeters() > 2.0, "goes round the wall: " + p.lengthMeters());
         assertTrue(exactClearance(grid, p.points()) >= 0.05 - 1e-9);
+    }
+
+    /** A plus of corridors: its roadmap is a junction with four arms. */
+    static OccupancyGrid plus() {
+        OccupancyGrid.Builder b = OccupancyGrid.builder(GridGeometry.of(81, 81, RES)).fill(CellState.OCCUPIED);
+        b.fillRectangle(new Cell(35, 5), new Cell(45, 75), CellState.FREE);
+        b.fillRectangle(new Cell(5, 35), new Cell(75, 45), CellState.FREE);
+        return b.build();
+    }
+
+    /** The ROADMAP mode follows the roadmap: through the junction between two arms, along the arm on one arm. */
+    @Test
+    void roadmapMode_followsTheRoadmap_undirectedAndDirected() throws Exception {
+        OccupancyGrid grid = plus();
+        VoronoiRoadmap roadmap = VoronoiRoadmap.build(grid, VoronoiRoadmap.Options.ofRadius(0.1));
+        java.io.StringWriter geojson = new java.io.StringWriter();
+        io.envrep.graph.io.Nav2RouteGeoJson.write(roadmap.map(), geojson);
+        TopologicalMap directed = io.envrep.graph.io.Nav2RouteGeoJson.read(new java.io.StringReader(
+                geojson.toString()), "plus.geojson");
+        WorldPoint junction = roadmap.map().places().stream().filter(p -> roadmap.map().graph().degreeOf(p) == 4)
+                .findFirst().orElseThrow().position();
+        for (HybridPlanner planner : List.of(HybridPlanner.of(grid, roadmap, 0.5),
+                HybridPlanner.of(grid, directed, HybridPlanner.Options.ofRadius(0.1)))) {
+            assertEquals(0, planner.unusableConnections());
+            // west arm to north arm, both points off the arms' axes (the axes are row and column 40)
+            WorldPoint west = new WorldPoint(0.6, 1.9);
+            WorldPoint north = new WorldPoint(2.1, 3.4);
+            PlannedPath p = planner.plan(west, north, HybridPlanner.Mode.ROADMAP);
+            assertTrue(p.found());
+            assertTrue(p.points().contains(junction), "through the junction " + junction + ": " + p.points());
+            // along the west arm only: grid joins of a few cells at both ends, the rest on its axis y = 40.5 cells
+            WorldPoint a = new WorldPoint(0.6, 1.9);
+            WorldPoint b = new WorldPoint(1.4, 2.15);
+            PlannedPath along = planner.plan(a, b, HybridPlanner.Mode.ROADMAP);
+            assertTrue(along.found());
+            assertTrue(along.lengthMeters() < 1.3, "stays on the arm: " + along.lengthMeters());
+            int onAxis = 0;
+            for (WorldPoint q : along.points()) {
+                if (Math.abs(q.y() - 40.5 * RES) < 1e-9) {
+                    onAxis++;
+                } else {
+                    assertTrue(Math.min(Math.hypot(q.x() - a.x(), q.y() - a.y()), Math.hypot(q.x() - b.x(),
+                            q.y() - b.y())) < 0.2, "off the axis away from the ends: " + q);
+                }
+            }
+            assertTrue(onAxis >= 10, along.points().toString());
+            PlannedPath back = planner.plan(new WorldPoint(1.4, 2.15), new WorldPoint(0.6, 1.9),
+                    HybridPlanner.Mode.ROADMAP);
+            assertEquals(along.lengthMeters(), back.lengthMeters(), 1e-9);
+            PlannedPath hybrid = planner.plan(west, north, HybridPlanner.Mode.HYBRID);
+            assertTrue(hybrid.lengthMeters() < p.lengthMeters());
+            assertTrue(exactClearance(grid, hybrid.points()) >= 0.1 - 1e-9);
+        }
     }
 }

@@ -63,10 +63,21 @@ class VoronoiRoadmapTest {
         assertEquals(1, e - v + 1, "independent cycles: one loop around the block");
     }
 
-    /**
-     * On seeded random maps: the roadmap has exactly one connected piece per 8-connected region of the free
-     * configuration space, and every polyline segment lies in free closed cells.
-     */
+    /** A room with a pillar and one corridor out: one junction, and the loop round the pillar is kept. */
+    @Test
+    void pillarWithOneJunction_keepsItsLoop() {
+        OccupancyGrid.Builder b = box(60, 120);
+        b.fillRectangle(new Cell(22, 22), new Cell(37, 37), CellState.OCCUPIED);
+        b.fillRectangle(new Cell(0, 60), new Cell(59, 119), CellState.OCCUPIED);
+        b.fillRectangle(new Cell(25, 60), new Cell(34, 110), CellState.FREE);
+        TopologicalMap map = VoronoiRoadmap.build(b.build(), VoronoiRoadmap.Options.ofRadius(0.1)).map();
+        int v = map.places().size();
+        int e = map.graph().edgeSet().size();
+        assertEquals(1, new ConnectivityInspector<>(map.graph()).connectedSets().size());
+        assertEquals(1, e - v + 1, "one independent cycle (round the pillar): " + v + " places, " + e
+                + " connections");
+    }
+
     /** Two rooms joined by a door: the roadmap crosses it only when the robot fits through. */
     @Test
     void door_isCrossedOnlyWhenTheRobotFits() {
@@ -82,6 +93,10 @@ class VoronoiRoadmapTest {
         }
     }
 
+    /**
+     * On seeded random maps: the roadmap has exactly one connected piece per 8-connected region of the free
+     * configuration space, and every polyline segment lies in free closed cells.
+     */
     @Test
     void randomMaps_roadmapFollowsTheTopologyOfTheFreeSpace() {
         Random random = new Random(424242);
