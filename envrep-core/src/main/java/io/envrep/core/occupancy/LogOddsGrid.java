@@ -32,12 +32,18 @@ public final class LogOddsGrid {
     private final float max;
     private GridGeometry geometry;
     private float[] logOdds;
-    // per-scan bookkeeping: 0 untouched, 1 miss, 2 hit; touched lists the cells to apply
+    // per-scan stamps: marks[i] == generation once cell i has its update in the current scan
     private byte[] marks;
+    private byte generation;
     // a growing grid before its first scan
     private boolean empty;
-    private int[] touched = new int[1024];
-    private int touchedCount;
+    // per-scan buffers: the hit cells, the cells of one beam, the beams' end points and whether they returned
+    private int[] touched = new int[0];
+    private int[] cells = new int[1024];
+    private final double[][] crossings = {new double[1024]};
+    private double[] beamX = new double[0];
+    private double[] beamY = new double[0];
+    private boolean[] returned = new boolean[0];
 
     private LogOddsGrid(GridGeometry geometry, SensorModel model, boolean growable) {
         this.model = Objects.requireNonNull(model, "model");
@@ -173,9 +179,13 @@ public final class LogOddsGrid {
         }
         float[] r = scan.ranges();
         int n = r.length;
-        double[] ex = new double[n];
-        double[] ey = new double[n];
-        boolean[] returned = new boolean[n];
+        if (beamX.length < n) {
+            beamX = new double[n];
+            beamY = new double[n];
+            returned = new boolean[n];
+        }
+        double[] ex = beamX;
+        double[] ey = beamY;
         Pose2D p = scan.pose();
         double minX = p.x();
         double maxX = p.x();
@@ -188,6 +198,9 @@ public final class LogOddsGrid {
             double length = returned[i] ? range : Math.min(clearRange, scan.rangeMax());
             ex[i] = p.x() + length * Math.cos(a);
             ey[i] = p.y() + length * Math.sin(a);
+            if (!Double.isFinite(ex[i]) || !Double.isFinite(ey[i])) {
+                throw new IllegalArgumentException("beam " + i + " of range " + range + " ends at a non-finite point");
+            }
             minX = Math.min(minX, ex[i]);
             maxX = Math.max(maxX, ex[i]);
             minY = Math.min(minY, ey[i]);
@@ -198,51 +211,112 @@ public final class LogOddsGrid {
         }
         GridGeometry g = geometry;
         double res = g.resolution();
-        double[] s = g.worldToGrid(new WorldPoint(p.x(), p.y()));
-        double sx = s[0] / res;
-        double sy = s[1] / res;
+        double ox = g.origin().x();
+        double oy = g.origin().y();
+        double yaw = g.origin().yaw();
+        double cos = yaw == 0.0 ? 1 : Math.cos(yaw);
+        double sin = yaw == 0.0 ? 0 : Math.sin(yaw);
         int rows = g.rows();
         int cols = g.cols();
+        // the end points in grid units, as GridGeometry.worldToGrid and a division by the resolution
         for (int i = 0; i < n; i++) {
-            double[] e = g.worldToGrid(new WorldPoint(ex[i], ey[i]));
-            double tx = e[0] / res;
-            double ty = e[1] / res;
-            int endCol = (int) Math.floor(tx);
-            int endRow = (int) Math.floor(ty);
+            double dx = ex[i] - ox;
+            double dy = ey[i] - oy;
+            if (yaw == 0.0) {
+                ex[i] = dx / res;
+                ey[i] = dy / res;
+            } else {
+                ex[i] = (cos * dx + sin * dy) / res;
+                ey[i] = (-sin * dx + cos * dy) / res;
+            }
+            if (!Double.isFinite(ex[i]) || !Double.isFinite(ey[i])) {
+                throw new IllegalArgumentException("segment coordinates must be finite, got beam " + i + " ending at ("
+                        + ex[i] + ", " + ey[i] + ") cells");
+            }
+        }
+        double sx;
+        double sy;
+        {
+            double dx = p.x() - ox;
+            double dy = p.y() - oy;
+            sx = (yaw == 0.0 ? dx : cos * dx + sin * dy) / res;
+            sy = (yaw == 0.0 ? dy : -sin * dx + cos * dy) / res;
+        }
+        // DESIGN NOTE: each cell is updated once per scan, a hit winning over a miss (OctoMap's computeUpdate).
+        // The end cells are stamped first and their hits applied last; the cells along the beams are updated as
+        // misses the first time a beam reaches them in this scan (stamp != generation), so there is no per-scan
+        // set and no second pass over the missed cells. Same updates as marking every cell and applying once.
+        byte gen = nextGeneration();
+        byte[] stamp = marks;
+        float[] lo = logOdds;
+        int hits = 0;
+        if (touched.length < n) {
+            touched = new int[n];
+        }
+        for (int i = 0; i < n; i++) {
+            if (returned[i]) {
+                int col = (int) Math.floor(ex[i]);
+                int row = (int) Math.floor(ey[i]);
+                if (row >= 0 && col >= 0 && row < rows && col < cols) {
+                    int k = row * cols + col;
+                    if (stamp[k] != gen) {
+                        stamp[k] = gen;
+                        touched[hits++] = k;
+                    }
+                }
+            }
+        }
+        int startCol = (int) Math.floor(sx);
+        int startRow = (int) Math.floor(sy);
+        boolean bresenham = traversal == RayTracer.Traversal.BRESENHAM;
+        float missDelta = miss;
+        float lower = min;
+        float upper = max;
+        int updates = 0;
+        for (int i = 0; i < n; i++) {
             boolean hitEnd = returned[i];
             if (!hitEnd && clearRange == 0) {
                 continue;
             }
-            RayTracer.traverse(sx, sy, tx, ty, traversal, (row, col) -> {
-                if (row < 0 || col < 0 || row >= rows || col >= cols) {
-                    return true;
+            int endCol = (int) Math.floor(ex[i]);
+            int endRow = (int) Math.floor(ey[i]);
+            int need = RayCells.capacity(startCol, startRow, endCol, endRow, rows, cols);
+            if (cells.length < need) {
+                cells = new int[Math.max(need, cells.length * 2)];
+            }
+            int[] buf = cells;
+            int count = bresenham ? RayCells.bresenham(startCol, startRow, endCol, endRow, rows, cols, buf)
+                    : RayCells.exact(sx, sy, ex[i], ey[i], rows, cols, buf, crossings);
+            // a returned beam's last cell is its end cell (if inside the grid): the hit, already stamped; the
+            // stamp test skips it
+            for (int k = 0; k < count; k++) {
+                int c = buf[k];
+                if (stamp[c] != gen) {
+                    stamp[c] = gen;
+                    float l = lo[c];
+                    l = (l != l ? 0f : l) + missDelta;
+                    lo[c] = l < lower ? lower : l > upper ? upper : l;
+                    updates++;
                 }
-                boolean end = row == endRow && col == endCol;
-                mark(row * cols + col, end && hitEnd ? (byte) 2 : (byte) 1);
-                return !end;
-            });
+            }
         }
-        int updates = touchedCount;
-        for (int k = 0; k < touchedCount; k++) {
-            int i = touched[k];
-            logOdds[i] = clamp(value(i) + (marks[i] == 2 ? hit : miss));
-            marks[i] = 0;
+        float hitDelta = hit;
+        for (int k = 0; k < hits; k++) {
+            int c = touched[k];
+            float l = lo[c];
+            l = (l != l ? 0f : l) + hitDelta;
+            lo[c] = l < lower ? lower : l > upper ? upper : l;
         }
-        touchedCount = 0;
-        return updates;
+        return updates + hits;
     }
 
-    private void mark(int i, byte kind) {
-        byte m = marks[i];
-        if (m == 0) {
-            if (touchedCount == touched.length) {
-                touched = Arrays.copyOf(touched, touched.length * 2);
-            }
-            touched[touchedCount++] = i;
-            marks[i] = kind;
-        } else if (kind > m) {
-            marks[i] = kind;
+    /** The stamp of a new scan in {@code marks}, clearing the stamps when they wrap around. */
+    private byte nextGeneration() {
+        if (generation == Byte.MAX_VALUE) {
+            Arrays.fill(marks, (byte) 0);
+            generation = 0;
         }
+        return ++generation;
     }
 
     private float value(int i) {
