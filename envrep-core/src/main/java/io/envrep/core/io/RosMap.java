@@ -4,6 +4,7 @@ import io.envrep.core.grid.GridGeometry;
 import io.envrep.core.grid.OccupancyGrid;
 import io.envrep.core.grid.OccupancyValues;
 import io.envrep.core.grid.Pose2D;
+import io.envrep.core.internal.ByteRuns;
 import io.envrep.core.internal.GreyImage;
 import io.envrep.core.internal.GridAccess;
 import io.envrep.core.internal.PgmCodec;
@@ -480,6 +481,23 @@ public final class RosMap {
             byte[] table = new byte[img.maxValue() + 1];
             for (int v = 0; v <= img.maxValue(); v++) {
                 table[v] = valueOf(v, false, max, m, rule);
+            }
+            if (img.bytes() != null) {
+                // 8-bit samples in the file's bytes: a table of at most three runs (trinary maps; scale maps too
+                // when no grey value falls between the thresholds) maps eight pixels at a time. Samples above
+                // maxval were refused by the decoder, so the entries above it only continue the last run.
+                byte[] full = new byte[256];
+                for (int v = 0; v < 256; v++) {
+                    full[v] = table[Math.min(v, img.maxValue())];
+                }
+                ByteRuns runs = ByteRuns.of(full);
+                if (runs != null) {
+                    byte[] b = img.bytes();
+                    for (int j = 0; j < h; j++) {
+                        runs.apply(b, img.offset() + j * w, out, (h - 1 - j) * w, w);
+                    }
+                    return out;
+                }
             }
             for (int j = 0; j < h; j++) {
                 int src = j * w;

@@ -277,6 +277,50 @@ class RosMapTest {
         assertEquals(0, img.getRGB(2, 0) >>> 24); // transparent
     }
 
+    /**
+     * The loader (whose 8-bit trinary path maps eight pixels at a time) against the rules of the class comment
+     * evaluated pixel by pixel, on seeded random 8-bit PGMs with random thresholds, maxvals, negate, modes and both
+     * rules; widths that are not multiples of 8 exercise the row tails and the row flip.
+     */
+    @Test
+    void read_seededRandom8BitMaps_followThePerPixelRules() throws IOException {
+        java.util.Random random = new java.util.Random(2026L);
+        for (int k = 0; k < 120; k++) {
+            int w = 1 + random.nextInt(40);
+            int h = 1 + random.nextInt(12);
+            int maxval = k % 4 == 0 ? 1 + random.nextInt(254) : 255;
+            byte[] pixels = new byte[w * h];
+            for (int i = 0; i < pixels.length; i++) {
+                pixels[i] = (byte) random.nextInt(maxval + 1);
+            }
+            Files.write(dir.resolve("r.pgm"), concat(("P5\n" + w + " " + h + "\n" + maxval + "\n")
+                    .getBytes(StandardCharsets.US_ASCII), pixels));
+            double free = Math.round(random.nextDouble() * 60) / 100.0;
+            double occ = Math.min(1, free + 0.01 + Math.round(random.nextDouble() * 60) / 100.0);
+            boolean negate = random.nextBoolean();
+            RosMap.Mode mode = k % 3 == 0 ? RosMap.Mode.SCALE : RosMap.Mode.TRINARY;
+            Files.writeString(dir.resolve("r.yaml"), "image: r.pgm\nmode: " + mode.name().toLowerCase()
+                    + "\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: " + (negate ? 1 : 0) + "\noccupied_thresh: "
+                    + occ + "\nfree_thresh: " + free + "\n");
+            for (RosMap.ThresholdRule rule : RosMap.ThresholdRule.values()) {
+                OccupancyValues v = RosMap.read(dir.resolve("r.yaml"), new RosMap.ReadOptions(rule,
+                        ReadLimits.defaults())).values();
+                for (int y = 0; y < h; y++) {
+                    for (int x = 0; x < w; x++) {
+                        int grey = pixels[y * w + x] & 0xFF;
+                        double p = negate ? grey / (double) maxval : (maxval - grey) / (double) maxval;
+                        boolean nav2 = rule == RosMap.ThresholdRule.NAV2;
+                        int expected = (nav2 ? p >= occ : p > occ) ? 100 : (nav2 ? p <= free : p < free) ? 0
+                                : mode == RosMap.Mode.TRINARY ? -1 : nav2 ? (int) Math.round((p - free) / (occ - free)
+                                * 100.0) : (int) (1 + 98 * (p - free) / (occ - free));
+                        assertEquals(expected, v.value(h - 1 - y, x), "map " + k + " " + rule + " pixel (" + x + ", "
+                                + y + ") grey " + grey);
+                    }
+                }
+            }
+        }
+    }
+
     static void writePgm(Path path, byte[] pixels, int w, int h) throws IOException {
         Files.write(path, concat(("P5\n" + w + " " + h + "\n255\n").getBytes(StandardCharsets.US_ASCII), pixels));
     }
