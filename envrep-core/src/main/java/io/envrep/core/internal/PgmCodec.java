@@ -4,7 +4,11 @@ import io.envrep.core.io.MapFormatException;
 import io.envrep.core.io.ReadLimits;
 import java.io.IOException;
 import java.io.OutputStream;
+import java.nio.ByteBuffer;
+import java.nio.channels.FileChannel;
 import java.nio.charset.StandardCharsets;
+import java.nio.file.Path;
+import java.nio.file.StandardOpenOption;
 
 /**
  * Netpbm grey maps (PGM): binary P5 and plain P2, 8-bit ({@code maxval <= 255}) and 16-bit big-endian
@@ -13,6 +17,9 @@ import java.nio.charset.StandardCharsets;
  * truncated raster or a sample above {@code maxval} is reported with its byte offset.
  */
 public final class PgmCodec {
+
+    /** How much of a file {@link #read} reads first, for the header. */
+    private static final int HEAD_BYTES = 4096;
 
     private PgmCodec() {
     }
@@ -90,6 +97,99 @@ public final class PgmCodec {
             }
         }
         return new GreyImage((int) width, (int) height, (int) maxValue, samples, null, 0, null);
+    }
+
+    /**
+     * Reads and decodes a PGM file. A binary 8-bit raster is read from the file straight into an array of its own
+     * (the result's {@code bytes} at offset 0, exactly {@code width * height} long, owned by the caller, who may
+     * overwrite it); every other file, and every malformed one, is decoded by {@link #decode} from the whole file,
+     * with the same results and messages.
+     *
+     * <p>DESIGN NOTE: reading the whole file and then mapping its samples into a new array allocates and fills
+     * the raster twice; the map loader instead maps the samples in this array in place.
+     *
+     * @param file   the file
+     * @param limits the size limit
+     * @return the image
+     * @throws IOException        if the file cannot be read
+     * @throws MapFormatException if the file is not a valid PGM within the limits
+     */
+    public static GreyImage read(Path file, ReadLimits limits) throws IOException {
+        String source = file.toString();
+        try (FileChannel channel = FileChannel.open(file, StandardOpenOption.READ)) {
+            long size = channel.size();
+            if (size > Integer.MAX_VALUE - 8) {
+                throw new MapFormatException(source + ": file of " + size + " bytes is larger than any PGM envrep "
+                        + "reads (2 GiB)");
+            }
+            byte[] head = new byte[(int) Math.min(size, HEAD_BYTES)];
+            readFully(channel, ByteBuffer.wrap(head), 0);
+            if (head.length == size || head.length < 2 || head[0] != 'P' || head[1] != '5') {
+                return decodeWhole(channel, head, size, source, limits);
+            }
+            Cursor in = new Cursor(head, source);
+            in.pos = 2;
+            long width;
+            long height;
+            long maxValue;
+            try {
+                width = in.headerNumber("width");
+                height = in.headerNumber("height");
+                limits.check(source + ": header", width, height);
+                maxValue = in.headerNumber("maxval");
+            } catch (MapFormatException e) {
+                // possibly only the end of the first bytes read; the whole file tells
+                return decodeWhole(channel, head, size, source, limits);
+            }
+            // the whitespace byte after maxval inside the bytes read: every header token ended inside them, so
+            // they parsed as in the whole file
+            if (maxValue < 1 || maxValue > 255 || in.pos >= head.length || !isSpace(head[in.pos])) {
+                return decodeWhole(channel, head, size, source, limits);
+            }
+            int start = in.pos + 1;
+            int n = (int) (width * height);
+            if (size - start < n) {
+                return decodeWhole(channel, head, size, source, limits);
+            }
+            byte[] raster = new byte[n];
+            int fromHead = Math.min(n, head.length - start);
+            System.arraycopy(head, start, raster, 0, fromHead);
+            if (readFully(channel, ByteBuffer.wrap(raster, fromHead, n - fromHead), start + fromHead)
+                    < n - fromHead) {
+                throw new MapFormatException(source + ": truncated raster: the file shrank while it was read");
+            }
+            if (maxValue < 255) {
+                for (int i = 0; i < n; i++) {
+                    if ((raster[i] & 0xFF) > maxValue) {
+                        throw new MapFormatException(source + ": byte " + (start + i) + ": sample "
+                                + (raster[i] & 0xFF) + " exceeds maxval " + maxValue);
+                    }
+                }
+            }
+            return new GreyImage((int) width, (int) height, (int) maxValue, null, raster, 0, null);
+        }
+    }
+
+    private static GreyImage decodeWhole(FileChannel channel, byte[] head, long size, String source,
+            ReadLimits limits) throws IOException {
+        byte[] data = new byte[(int) size];
+        System.arraycopy(head, 0, data, 0, head.length);
+        int got = head.length + readFully(channel, ByteBuffer.wrap(data, head.length, data.length - head.length),
+                head.length);
+        return decode(got == data.length ? data : java.util.Arrays.copyOf(data, got), source, limits);
+    }
+
+    /** Reads until the buffer is full or the file ends; returns the bytes read. */
+    private static int readFully(FileChannel channel, ByteBuffer buffer, long position) throws IOException {
+        int total = 0;
+        while (buffer.hasRemaining()) {
+            int r = channel.read(buffer, position + total);
+            if (r < 0) {
+                break;
+            }
+            total += r;
+        }
+        return total;
     }
 
     /**

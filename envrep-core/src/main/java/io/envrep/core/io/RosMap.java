@@ -407,12 +407,7 @@ public final class RosMap {
     private static GreyImage readImage(Path image, ReadLimits limits) throws IOException {
         String name = image.getFileName().toString().toLowerCase(Locale.ROOT);
         if (name.endsWith(".pgm")) {
-            long size = Files.size(image);
-            if (size > Integer.MAX_VALUE - 8) {
-                throw new MapFormatException(image + ": file of " + size + " bytes is larger than any PGM envrep "
-                        + "reads (2 GiB)");
-            }
-            return PgmCodec.decode(Files.readAllBytes(image), image.toString(), limits);
+            return PgmCodec.read(image, limits);
         }
         try (ImageInputStream in = ImageIO.createImageInputStream(image.toFile())) {
             Iterator<ImageReader> readers = in == null ? null : ImageIO.getImageReaders(in);
@@ -470,11 +465,11 @@ public final class RosMap {
         return new GreyImage(w, h, 765, samples, null, 0, alpha);
     }
 
+    /** The occupancy values, row 0 at the bottom; may map an image's own raster in place and return it. */
     private static byte[] toValues(GreyImage img, Metadata m, ThresholdRule rule) {
         int w = img.width();
         int h = img.height();
         double max = img.maxValue();
-        byte[] out = new byte[w * h];
         if (img.alpha() == null && img.maxValue() <= 1023) {
             // DESIGN NOTE: at most 1024 distinct grey values: decide each once and look pixels up (the warehouse
             // map loaded 27x slower than reading its bytes with the per-pixel arithmetic below).
@@ -493,12 +488,30 @@ public final class RosMap {
                 ByteRuns runs = ByteRuns.of(full);
                 if (runs != null) {
                     byte[] b = img.bytes();
+                    if (img.offset() == 0 && b.length == w * h) {
+                        // the raster was read into an array of its own (PgmCodec.read): map it in place, swapping
+                        // the rows of each pair as they are mapped
+                        byte[] row = new byte[w];
+                        for (int j = 0; j < h / 2; j++) {
+                            int top = j * w;
+                            int bottom = (h - 1 - j) * w;
+                            System.arraycopy(b, top, row, 0, w);
+                            runs.apply(b, bottom, b, top, w);
+                            runs.apply(row, 0, b, bottom, w);
+                        }
+                        if (h % 2 == 1) {
+                            runs.apply(b, (h / 2) * w, b, (h / 2) * w, w);
+                        }
+                        return b;
+                    }
+                    byte[] out = new byte[w * h];
                     for (int j = 0; j < h; j++) {
                         runs.apply(b, img.offset() + j * w, out, (h - 1 - j) * w, w);
                     }
                     return out;
                 }
             }
+            byte[] out = new byte[w * h];
             for (int j = 0; j < h; j++) {
                 int src = j * w;
                 int dst = (h - 1 - j) * w;
@@ -517,6 +530,7 @@ public final class RosMap {
             }
             return out;
         }
+        byte[] out = new byte[w * h];
         for (int j = 0; j < h; j++) {
             int src = j * w;
             int dst = (h - 1 - j) * w;
