@@ -169,8 +169,9 @@ public final class LogOddsGrid {
      * @param scan       the scan
      * @param clearRange how far a no-return beam clears, metres ({@code >= 0}; 0 clears nothing)
      * @param traversal  exact or Bresenham ray cells
-     * @return the number of cell updates made
-     * @throws IllegalArgumentException if clearRange is negative or not finite
+     * @return the number of cell updates made: the distinct cells updated, each once (a hit or a miss)
+     * @throws IllegalArgumentException if clearRange is negative or not finite, or a beam ends at a point whose
+     *                                  coordinates are not finite
      */
     public int insert(LaserScan scan, double clearRange, RayTracer.Traversal traversal) {
         Objects.requireNonNull(scan, "scan");
