@@ -6,11 +6,11 @@ package io.envrep.core.occupancy;
  * (exact) or integer (Bresenham) operations, so the cells are identical to {@link RayTracer#traverse}'s. Only
  * cells inside {@code [0, rows) x [0, cols)} are written.
  *
- * <p>DESIGN NOTE: scan insertion through the visitor ran at 36 M (exact) and 55 M (Bresenham) cell updates per
- * second. The step decisions of a ray are close to random for the branch predictor, so the kernels decide them
- * without branches (the sign bit of the crossing comparison, masks from compares), and a ray whose end cells are
- * both inside the grid (every ray of a growing grid) skips the per-cell bounds test: a traversal is monotone in
- * both axes, so all its cells lie in the box of its end cells.
+ * <p>DESIGN NOTE: the step decisions of a ray are close to random for the branch predictor, so the kernels decide
+ * them without branches (the sign bit of the crossing comparison, masks from compares), and a ray whose end cells
+ * are both inside the grid (every ray of a growing grid) skips the per-cell bounds test: a traversal is monotone in
+ * both axes, so all its cells lie in the box of its end cells. For the exact traversal that alone gained nothing
+ * measurable (the decisions still form a dependency chain); {@link #exact} removes the chain.
  */
 final class RayCells {
 
@@ -42,8 +42,9 @@ final class RayCells {
      * Amanatides-Woo cells of the segment from {@code (x0, y0)} to {@code (x1, y1)} in grid units (finite), with
      * {@link RayTracer}'s tie rules.
      *
-     * <p>DESIGN NOTE: the recurrence decides each step from the previous one (a chain of about 20 cycles through
-     * a multiply, a subtraction and a conversion per cell). But its decisions are a merge of two sequences that
+     * <p>DESIGN NOTE: the recurrence decides each step from the previous one (a dependency chain through a
+     * multiply, a subtraction and a conversion per cell; insertion ran at 34 M updates/s with it in a CPU-time
+     * harness, 42 M with this merge). But its decisions are a merge of two sequences that
      * do not depend on them: the x crossings {@code PX[a] = nx_a * ady} and the y crossings
      * {@code PY[b] = ny_b * adx}, where {@code nx_a} is the start distance plus one a times, rounded as the
      * recurrence rounds it (exact inside a binade, so computable without a chain). A step is along x iff
