@@ -5,7 +5,6 @@ import io.envrep.core.grid.GridGeometry;
 import io.envrep.core.grid.OccupancyGrid;
 import io.envrep.core.grid.OccupancyValues;
 import io.envrep.core.grid.Pose2D;
-import io.envrep.core.grid.WorldPoint;
 import io.envrep.core.internal.GridAccess;
 import java.util.Arrays;
 import java.util.Objects;
