@@ -1,9 +1,10 @@
 package io.envrep.geometry.cspace;
 
+import io.envrep.geometry.internal.ConvexMinkowskiSum;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
-import org.locationtech.jts.algorithm.ConvexHull;
 import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.GeometryFactory;
@@ -22,10 +23,16 @@ import org.locationtech.jts.triangulate.polygon.PolygonTriangulator;
  *       the buffer distance is enlarged so that the polygon <em>circumscribes</em> the true rounded set, so the
  *       result is conservative (it never misses a colliding position).</li>
  *   <li>Polygon at a heading θ: the footprint is rotated by θ and reflected; a convex obstacle part plus a convex
- *       footprint is the convex hull of the vertex sums (exact); non-convex footprints are triangulated (JTS
- *       PolygonTriangulator), non-convex obstacles contribute their edges swept by each convex footprint piece
- *       plus the obstacle itself, and everything is united (exact up to floating point).</li>
+ *       footprint is summed exactly in O(n + m) by merging the two polygons' edge directions (counter-clockwise
+ *       from their lowest-then-leftmost vertices, no sort; collinear vertices and parallel edges merged, a segment
+ *       or point handled as such); non-convex footprints are triangulated (JTS PolygonTriangulator), non-convex
+ *       obstacles contribute their edges swept by each convex footprint piece (a segment plus a convex polygon,
+ *       the same merge) plus the obstacle itself, and everything is united (JTS UnaryUnionOp). The result is exact
+ *       up to floating point: its vertices are the rounded sums of input vertices.</li>
  * </ul>
+ *
+ * <p>Cost: a convex obstacle of n vertices and a convex footprint of m cost O(n + m); a non-convex obstacle costs
+ * O(n · m) for its n swept edges and a non-convex footprint O(m) pieces, followed by the union.</p>
  */
 public final class ConfigurationSpace {
 
@@ -107,7 +114,7 @@ public final class ConfigurationSpace {
             }
             for (Polygon piece : pieces) {
                 if (o instanceof Polygon && isConvex((Polygon) o)) {
-                    parts.add(hullOfSums(o.getCoordinates(), piece.getCoordinates(), f));
+                    parts.add(convexSum(o.getCoordinates(), piece.getCoordinates(), f));
                 } else {
                     // the obstacle, shifted by one point of the piece (to cover its interior), and every edge of
                     // its boundary swept by the piece
@@ -116,7 +123,7 @@ public final class ConfigurationSpace {
                     for (int k = 0; k < boundary.getNumGeometries(); k++) {
                         Coordinate[] ring = ((LineString) boundary.getGeometryN(k)).getCoordinates();
                         for (int e = 0; e + 1 < ring.length; e++) {
-                            parts.add(hullOfSums(new Coordinate[] {ring[e], ring[e + 1]}, piece.getCoordinates(), f));
+                            parts.add(convexSum(new Coordinate[] {ring[e], ring[e + 1]}, piece.getCoordinates(), f));
                         }
                     }
                 }
@@ -125,15 +132,18 @@ public final class ConfigurationSpace {
         return parts.isEmpty() ? f.createPolygon() : UnaryUnionOp.union(parts);
     }
 
-    private static Geometry hullOfSums(Coordinate[] a, Coordinate[] b, GeometryFactory f) {
-        Coordinate[] sums = new Coordinate[a.length * b.length];
-        int k = 0;
-        for (Coordinate p : a) {
-            for (Coordinate q : b) {
-                sums[k++] = new Coordinate(p.x + q.x, p.y + q.y);
-            }
+    /** The exact sum of two convex vertex cycles (ConvexMinkowskiSum): a polygon, or a segment or point if flat. */
+    private static Geometry convexSum(Coordinate[] a, Coordinate[] b, GeometryFactory f) {
+        Coordinate[] v = ConvexMinkowskiSum.sum(a, b);
+        if (v.length == 1) {
+            return f.createPoint(v[0]);
         }
-        return new ConvexHull(sums, f).getConvexHull();
+        if (v.length == 2) {
+            return f.createLineString(v);
+        }
+        Coordinate[] ring = Arrays.copyOf(v, v.length + 1);
+        ring[v.length] = v[0].copy();
+        return f.createPolygon(ring);
     }
 
     private static Geometry shifted(Geometry g, Coordinate by) {

@@ -4,7 +4,11 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.envrep.geometry.internal.MinkowskiOracle;
 import java.util.Random;
+import net.jqwik.api.ForAll;
+import net.jqwik.api.Property;
+import net.jqwik.api.constraints.DoubleRange;
 import org.junit.jupiter.api.Test;
 import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.Geometry;
@@ -81,5 +85,32 @@ class ConfigurationSpaceTest {
         }
         assertThrows(IllegalArgumentException.class, () -> ConfigurationSpace.disc(obstacles, -1));
         assertTrue(ConfigurationSpace.disc(obstacles, 0).equalsExact(obstacles), "radius 0 keeps the obstacles");
+    }
+
+    /**
+     * Convex obstacle, convex footprint, any heading: the O(n + m) merge gives the same set as the test oracle, the
+     * convex hull of every sum of an obstacle vertex and a vertex of −R_θ (rotated by θ, then reflected).
+     */
+    @Property(tries = 300, seed = "42")
+    void footprint_convexConvex_equalsHullOfVertexSums(@ForAll long seed,
+            @ForAll @DoubleRange(min = -10, max = 10) double heading) {
+        Random random = new Random(seed);
+        Polygon obstacle = (Polygon) star(random, random.nextGaussian() * 5, random.nextGaussian() * 5, 2).convexHull();
+        Polygon foot = (Polygon) star(random, random.nextGaussian() * 0.3, random.nextGaussian() * 0.3, 0.6)
+                .convexHull();
+        Geometry cspace = ConfigurationSpace.footprint(obstacle, foot, heading);
+        Coordinate[] fc = foot.getCoordinates();
+        Coordinate[] minusR = new Coordinate[fc.length];
+        for (int i = 0; i < fc.length; i++) {
+            minusR[i] = new Coordinate(-(Math.cos(heading) * fc[i].x - Math.sin(heading) * fc[i].y),
+                    -(Math.sin(heading) * fc[i].x + Math.cos(heading) * fc[i].y));
+        }
+        Geometry oracle = MinkowskiOracle.hullOfSums(obstacle.getCoordinates(),
+                minusR);
+        assertTrue(cspace instanceof Polygon && cspace.isValid(), cspace::toString);
+        assertEquals(oracle.getArea(), cspace.getArea(), 1e-9);
+        assertTrue(cspace.symDifference(oracle).getArea() <= 1e-9, "same set");
+        assertTrue(cspace.getNumPoints() - 1 <= obstacle.getNumPoints() - 1 + foot.getNumPoints() - 1,
+                "at most n + m vertices");
     }
 }
