@@ -15,10 +15,15 @@ import picocli.CommandLine.ParameterException;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
-/** {@code envrep vectorize MAP --out FILE}: the occupied cells' outline as polygons. */
+/**
+ * {@code envrep vectorize MAP [--simplify TOL] [--segments] --out FILE}: the occupied cells' outline as polygons, or
+ * as its boundary segments.
+ */
 @Command(name = "vectorize", mixinStandardHelpOptions = true,
         description = "Writes the outline of a map's occupied cells as polygons with holes (.geojson or .wkt). "
-                + "Without --simplify, rasterising the result by cell centres gives the occupied cells back exactly.")
+                + "Without --simplify, rasterising the result by cell centres gives the occupied cells back exactly. "
+                + "With --segments, writes the outline's rings (shells and holes) instead, as a MultiLineString of "
+                + "maximal straight pieces: a segment map.")
 final class VectorizeCommand implements Callable<Integer> {
 
     @Spec
@@ -30,6 +35,10 @@ final class VectorizeCommand implements Callable<Integer> {
     @Option(names = "--simplify", defaultValue = "0", paramLabel = "METRES",
             description = "simplification tolerance (JTS TopologyPreservingSimplifier; default 0: exact)")
     private double tolerance;
+
+    @Option(names = "--segments", description = "write the (simplified) boundary rings as a MultiLineString "
+            + "instead of polygons")
+    private boolean segments;
 
     @Option(names = "--out", required = true, paramLabel = "FILE", description = "the .geojson or .wkt to write")
     private Path out;
@@ -47,10 +56,12 @@ final class VectorizeCommand implements Callable<Integer> {
         }
         String ext = MapFiles.extension(out);
         if (!ext.equals("geojson") && !ext.equals("wkt")) {
-            throw new CliException(CliException.USAGE, out + ": polygons are written as .geojson or .wkt, not ." + ext);
+            throw new CliException(CliException.USAGE, out + ": " + (segments ? "segments" : "polygons")
+                    + " are written as .geojson or .wkt, not ." + ext);
         }
         MapFiles.Loaded loaded = MapFiles.read(map, input);
-        Geometry outline = GridVectorizer.vectorize(loaded.grid(), tolerance);
+        Geometry outline = segments ? GridVectorizer.boundaries(loaded.grid(), tolerance)
+                : GridVectorizer.vectorize(loaded.grid(), tolerance);
         new AtomicOutputs()
                 .add(out, o -> GeometryFiles.write(outline, out.getFileName().toString(),
                         new OutputStreamWriter(o, StandardCharsets.UTF_8)))

@@ -6,12 +6,16 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.envrep.core.grid.GridGeometry;
 import io.envrep.core.io.RosMap;
+import io.envrep.geometry.io.GeometryFiles;
 import io.envrep.geometry.raster.PolygonRasterizer;
+import io.envrep.geometry.vector.GridVectorizer;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.locationtech.jts.geom.Geometry;
+import org.locationtech.jts.geom.MultiLineString;
 import org.locationtech.jts.io.ParseException;
 import org.locationtech.jts.io.WKTReader;
 
@@ -96,5 +100,43 @@ class RasterizeCommandTest {
         assertEquals(2, DemoCommandTest.run("rasterize", wkt.toString(), "--resolution", "-1", "--out",
                 dir.resolve("p.yaml").toString()).code());
         assertFalse(Files.exists(dir.resolve("p.yaml")));
+    }
+
+    /**
+     * vectorize --segments writes the outline's rings as one MultiLineString, the library's boundaries exactly
+     * (WKT) and simplified (GeoJSON, fewer segments); usage errors exit 2, bad map data 3, and nothing is written.
+     */
+    @Test
+    void vectorizeSegments_depot_writesTheBoundaryRings() throws IOException, ParseException {
+        Path depot = Path.of("../testdata/maps/depot/depot.yaml");
+        Path wkt = dir.resolve("depot-segments.wkt");
+        DemoCommandTest.Result v = DemoCommandTest.run("vectorize", depot.toString(), "--segments", "--out",
+                wkt.toString());
+        assertEquals(0, v.code(), v.err());
+        Geometry written = new WKTReader().read(Files.readString(wkt));
+        MultiLineString expected = GridVectorizer.boundaries(RosMap.read(depot).grid(), 0);
+        assertTrue(written instanceof MultiLineString, written.getGeometryType());
+        // WKT keeps about 16 significant digits, so the comparison allows 1e-9 m per coordinate
+        assertTrue(expected.equalsExact(written, 1e-9), "the library's rings, vertex for vertex");
+        Path geojson = dir.resolve("depot-segments.geojson");
+        assertEquals(0, DemoCommandTest.run("vectorize", depot.toString(), "--simplify", "0.2", "--segments",
+                "--out", geojson.toString()).code());
+        Geometry simplified = GeometryFiles.read(geojson, false);
+        assertTrue(simplified instanceof MultiLineString, simplified.getGeometryType());
+        assertTrue(simplified.getNumPoints() < written.getNumPoints(), simplified.getNumPoints() + " points");
+
+        Path nothing = dir.resolve("nothing.wkt");
+        assertEquals(2, DemoCommandTest.run("vectorize", depot.toString(), "--segments", "--out",
+                dir.resolve("x.png").toString()).code());
+        assertEquals(2, DemoCommandTest.run("vectorize", depot.toString(), "--segments", "--simplify", "-1",
+                "--out", nothing.toString()).code());
+        Path bad = dir.resolve("bad.npy");
+        Files.write(bad, new byte[] {1, 2, 3});
+        DemoCommandTest.Result badData = DemoCommandTest.run("vectorize", bad.toString(), "--resolution", "0.05",
+                "--segments", "--out", nothing.toString());
+        assertEquals(3, badData.code(), badData.err());
+        assertEquals(1, badData.err().lines().count(), badData.err());
+        assertFalse(Files.exists(nothing));
+        assertFalse(Files.exists(dir.resolve("x.png")));
     }
 }

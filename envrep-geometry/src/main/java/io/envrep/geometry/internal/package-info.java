@@ -1,4 +1,4 @@
 /**
- * Unexported rasterisation kernels; they assume validated input.
+ * Unexported kernels (scanline rasterisation, the convex Minkowski sum); they assume validated input.
  */
 package io.envrep.geometry.internal;

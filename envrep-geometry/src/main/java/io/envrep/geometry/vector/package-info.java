@@ -1,4 +1,4 @@
 /**
- * Vectorisation of occupancy grids into JTS polygons.
+ * Vectorisation of occupancy grids into JTS polygons with holes, or into their boundary segments.
  */
 package io.envrep.geometry.vector;
