@@ -1,10 +1,16 @@
 #!/usr/bin/env python3
-"""Times scipy and OpenCV on the same .npy maps that envrep's JMH DistanceBenchmark reads, and reports ratios.
+"""Times scipy and OpenCV on the same inputs that envrep's JMH benchmarks read, and reports ratios.
 
   peers.py time OUTDIR MAP.npy...       -> OUTDIR/peers.json (median of 5 runs after 1 warm-up)
-  peers.py report OUTDIR --command CMD  -> joins OUTDIR/jmh-*.json with peers.json, prints and writes report.md
+  peers.py fillpoly OUTDIR              -> OUTDIR/peers-geometry.json: cv2.fillPoly on OUTDIR/geometry/polygons.wkt,
+                                           timed (median of 25 runs after 1 warm-up) and compared cell by cell with
+                                           OUTDIR/geometry/envrep-center.npy
+  peers.py report OUTDIR --command CMD  -> joins OUTDIR/jmh-*.json with peers.json and OUTDIR/geometry-jmh.json
+                                           with peers-geometry.json (each part if present), prints and writes
+                                           report.md
 
 Maps: 2-D uint8, 1 = occupied, 0 = free, 0.05 m cells (written by io.envrep.bench.BenchMaps).
+Polygons and envrep's CENTER raster: written by io.envrep.bench.GeometryInputs (the GeometryBenchmark input).
 """
 import os
 
@@ -14,6 +20,7 @@ for _var in ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE"):
 
 import glob
 import json
+import re
 import platform
 import subprocess
 import sys
@@ -112,6 +119,100 @@ def cmd_time(outdir, maps):
         json.dump({"rows": rows, "warnings": warnings}, f, indent=1)
 
 
+# --- Rasterisation: envrep's scanline CENTER rule against cv2.fillPoly on the same polygons --------------------------
+
+FILL_RUNS = 25   # fillPoly takes milliseconds: more runs for a stable median
+FILL_SHIFT = 16  # fractional bits of the fixed-point vertices (OpenCV's maximum, XY_SHIFT)
+
+
+def read_polygons(path):
+    """The exterior rings of a WKT MULTIPOLYGON without holes (as GeometryInputs writes it), each an (n, 2) array."""
+    with open(path) as f:
+        text = f.read()
+    assert text.startswith("MULTIPOLYGON") and "), (" not in text.replace(")), ((", ""), "want polygons without holes"
+    rings = []
+    for body in re.findall(r"\(\(([^()]*)\)\)", text):
+        # Python's float() rounds correctly, so the shortest round-trip decimals give back Java's exact doubles
+        rings.append(np.array([[float(v) for v in pair.split()] for pair in body.split(",")], dtype=np.float64))
+    return rings
+
+
+def to_pixels(rings):
+    """World metres to OpenCV fixed point: pixel (col, row) has its centre at the integer point (col, row), cell
+    (r, c) of envrep has its centre at ((c + 0.5) res, (r + 0.5) res), so X = x / res - 0.5; rows are not flipped
+    (image row i = grid row i, row 0 at y = 0)."""
+    scale = float(1 << FILL_SHIFT)
+    return [np.round((ring / RES - 0.5) * scale).astype(np.int32) for ring in rings]
+
+
+def fill_cv2(pts, shape):
+    """One fillPoly call per polygon, so that overlaps are a union as in envrep (one call with every contour
+    would fill by parity)."""
+    img = np.zeros(shape, dtype=np.uint8)
+    for p in pts:
+        cv2.fillPoly(img, [p], 1, lineType=cv2.LINE_8, shift=FILL_SHIFT)
+    return img
+
+
+def boundary_distance_cells(rings, cells):
+    """Distance in cells from each (row, col) cell centre to the nearest polygon edge (exact, brute force)."""
+    a = np.concatenate([r[:-1] for r in rings]) / RES
+    b = np.concatenate([r[1:] for r in rings]) / RES
+    out = np.empty(len(cells))
+    for k in range(0, len(cells), 256):
+        c = cells[k:k + 256]
+        p = np.stack([c[:, 1] + 0.5, c[:, 0] + 0.5], axis=1)[:, None, :]
+        d = b - a
+        t = np.clip(np.sum((p - a) * d, axis=2) / np.sum(d * d, axis=1), 0, 1)
+        q = a + t[..., None] * d
+        out[k:k + 256] = np.min(np.linalg.norm(p - q, axis=2), axis=1)
+    return out
+
+
+def cmd_fillpoly(outdir):
+    geo = os.path.join(outdir, "geometry")
+    rings = read_polygons(os.path.join(geo, "polygons.wkt"))
+    envrep = np.load(os.path.join(geo, "envrep-center.npy"))
+    assert envrep.ndim == 2 and envrep.dtype == np.uint8
+    cv2.setNumThreads(1)
+    pts = to_pixels(rings)
+    cv = fill_cv2(pts, envrep.shape)
+    ours = envrep == 1
+    theirs = cv == 1
+    only_cv = np.argwhere(theirs & ~ours)
+    only_envrep = np.argwhere(ours & ~theirs)
+    dist_cv = boundary_distance_cells(rings, only_cv) if len(only_cv) else np.zeros(0)
+    dist_envrep = boundary_distance_cells(rings, only_envrep) if len(only_envrep) else np.zeros(0)
+    agreement = {
+        "cells": int(envrep.size), "envrep_occupied": int(ours.sum()), "cv2_occupied": int(theirs.sum()),
+        "both": int((ours & theirs).sum()), "only_cv2": int(len(only_cv)), "only_envrep": int(len(only_envrep)),
+        "only_cv2_max_boundary_distance_cells": float(dist_cv.max()) if len(dist_cv) else 0.0,
+        "only_envrep_max_boundary_distance_cells": float(dist_envrep.max()) if len(dist_envrep) else 0.0,
+    }
+    print(f"fillPoly vs envrep CENTER: {agreement}", flush=True)
+    ms, runs = median_ms_n(lambda: fill_cv2(pts, envrep.shape), FILL_RUNS)
+    ms_conv, runs_conv = median_ms_n(lambda: fill_cv2(to_pixels(rings), envrep.shape), FILL_RUNS)
+    print(f"  cv2.fillPoly (fixed-point vertices ready)  {ms:10.3f} ms", flush=True)
+    print(f"  cv2.fillPoly + float->fixed conversion     {ms_conv:10.3f} ms", flush=True)
+    with open(os.path.join(outdir, "peers-geometry.json"), "w") as f:
+        json.dump({"polygons": len(rings), "vertices": int(sum(len(r) - 1 for r in rings)), "shape": envrep.shape,
+                   "shift": FILL_SHIFT, "agreement": agreement,
+                   "rows": [{"peer": "cv2.fillPoly", "ms": ms, "runs_ms": runs},
+                            {"peer": "cv2.fillPoly + float->fixed conversion", "ms": ms_conv,
+                             "runs_ms": runs_conv}]}, f, indent=1)
+
+
+def median_ms_n(fn, runs):
+    """Median wall time in ms of `runs` calls after one warm-up call."""
+    fn()
+    times = []
+    for _ in range(runs):
+        t0 = time.perf_counter()
+        fn()
+        times.append((time.perf_counter() - t0) * 1e3)
+    return float(np.median(times)), times
+
+
 def first_line(cmd):
     try:
         p = subprocess.run(cmd, capture_output=True, text=True, timeout=30)
@@ -132,7 +233,7 @@ def machine():
             f"opencv {cv2.__version__}"]
 
 
-def cmd_report(outdir, command):
+def distance_lines(outdir):
     with open(os.path.join(outdir, "peers.json")) as f:
         peers = json.load(f)
     jmh = {}  # (map, method, threads) -> (score, error)
@@ -143,11 +244,10 @@ def cmd_report(outdir, command):
                        int(b["params"]["threads"]))
                 jmh[key] = (b["primaryMetric"]["score"], b["primaryMetric"]["scoreError"])
 
-    lines = ["# envrep vs scipy / OpenCV", "", f"Command: `{command}`", ""]
-    lines += [f"- {m}" for m in machine()]
-    lines += ["", "Same .npy maps on both sides. envrep: JMH average time (± 99.9% error when JMH gives one); peers: median of "
-              f"{RUNS} runs after 1 warm-up. Ratio = envrep / peer: below 1 means envrep is faster. "
-              "inflateDisc and brushfireL1 are sequential in envrep whatever `threads` says.", ""]
+    lines = ["## Distance fields", "",
+             "Same .npy maps on both sides. envrep: JMH average time (± 99.9% error when JMH gives one); peers: median of "
+             f"{RUNS} runs after 1 warm-up. Ratio = envrep / peer: below 1 means envrep is faster. "
+             "inflateDisc and brushfireL1 are sequential in envrep whatever `threads` says.", ""]
     lines += ["| map | envrep method | envrep threads | envrep ms | peer | peer threads | peer ms | ratio |",
               "|---|---|---:|---:|---|---:|---:|---:|"]
     missing = []
@@ -164,7 +264,48 @@ def cmd_report(outdir, command):
     lines.append("")
     lines += [f"- no JMH score for {k}" for k in missing]
     lines += [f"- {w}" for w in peers["warnings"]] or ["- peer correctness checks: all passed"]
-    text = "\n".join(lines) + "\n"
+    return lines
+
+
+def geometry_lines(outdir):
+    with open(os.path.join(outdir, "peers-geometry.json")) as f:
+        peers = json.load(f)
+    with open(os.path.join(outdir, "geometry-jmh.json")) as f:
+        (b,) = [b for b in json.load(f) if b["benchmark"].endswith(".rasterizeScanline")]
+    metric = b["primaryMetric"]
+    raw = [v for fork in metric["rawData"] for v in fork]
+    median = float(np.median(raw))
+    err = metric["scoreError"]
+    err = f" ± {err:.3f}" if isinstance(err, (int, float)) and err == err else ""
+    a = peers["agreement"]
+    rows, cols = peers["shape"]
+    lines = ["## Rasterisation", "",
+             f"The same {peers['polygons']} polygons ({peers['vertices']} vertices, GeometryInputs) into the same "
+             f"{rows} x {cols} grid of {RES} m cells. envrep: JMH `GeometryBenchmark.rasterizeScanline` (CENTER rule, "
+             "from JTS geometry to an OccupancyGrid), mean ± 99.9% error and the median of all measured iterations; "
+             f"peer: median of {FILL_RUNS} runs after 1 warm-up, one `cv2.fillPoly` call per polygon into a fresh "
+             f"uint8 image, vertices in fixed point with shift={peers['shift']}, 1 OpenCV thread. "
+             "Ratio = envrep median / peer: below 1 means envrep is faster.", "",
+             "| envrep ms (mean) | envrep ms (median) | peer | peer ms | ratio |", "|---:|---:|---|---:|---:|"]
+    for p in peers["rows"]:
+        lines.append(f"| {metric['score']:.3f}{err} | {median:.3f} | {p['peer']} | {p['ms']:.3f} | "
+                     f"{median / p['ms']:.2f} |")
+    lines += ["", f"Agreement (the rules differ, so this is a count, not a check): envrep {a['envrep_occupied']} "
+              f"occupied cells, fillPoly {a['cv2_occupied']}, both {a['both']}; {a['only_cv2']} cells only in "
+              f"fillPoly (centres up to {a['only_cv2_max_boundary_distance_cells']:.3f} cells from the boundary), "
+              f"{a['only_envrep']} only in envrep (up to {a['only_envrep_max_boundary_distance_cells']:.3f} cells)."]
+    return lines
+
+
+def cmd_report(outdir, command):
+    lines = ["# envrep vs scipy / OpenCV", "", f"Command: `{command}`", ""]
+    lines += [f"- {m}" for m in machine()]
+    lines.append("")
+    if os.path.exists(os.path.join(outdir, "peers.json")):
+        lines += distance_lines(outdir) + [""]
+    if os.path.exists(os.path.join(outdir, "peers-geometry.json")):
+        lines += geometry_lines(outdir) + [""]
+    text = "\n".join(lines)
     with open(os.path.join(outdir, "report.md"), "w") as f:
         f.write(text)
     print(text)
@@ -173,6 +314,8 @@ def cmd_report(outdir, command):
 if __name__ == "__main__":
     if len(sys.argv) >= 4 and sys.argv[1] == "time":
         cmd_time(sys.argv[2], sys.argv[3:])
+    elif len(sys.argv) == 3 and sys.argv[1] == "fillpoly":
+        cmd_fillpoly(sys.argv[2])
     elif len(sys.argv) == 5 and sys.argv[1] == "report" and sys.argv[3] == "--command":
         cmd_report(sys.argv[2], sys.argv[4])
     else:

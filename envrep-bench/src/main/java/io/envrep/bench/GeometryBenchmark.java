@@ -13,7 +13,6 @@ import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.GeometryFactory;
 import org.locationtech.jts.geom.LineSegment;
-import org.locationtech.jts.geom.Polygon;
 import org.openjdk.jmh.annotations.Benchmark;
 import org.openjdk.jmh.annotations.BenchmarkMode;
 import org.openjdk.jmh.annotations.Fork;
@@ -29,7 +28,8 @@ import org.openjdk.jmh.annotations.Warmup;
 /**
  * Geometry benchmarks: rasterising 10 star polygons of 1000 vertices each into a 1000 x 1000 grid (scanline against
  * the seed's per-cell point-in-polygon, here on a 250 x 250 grid over the same area because it is O(cells x
- * vertices)), and nearest-segment queries on 10 000 segments (STRtree against brute force).
+ * vertices)), and nearest-segment queries on 10 000 segments (STRtree against brute force). The polygons are
+ * {@link GeometryInputs#stars}; the peers script rasterises the same polygons with OpenCV's {@code fillPoly}.
  */
 @State(Scope.Benchmark)
 @BenchmarkMode(Mode.AverageTime)
@@ -50,22 +50,9 @@ public class GeometryBenchmark {
     @Setup(Level.Trial)
     public void setUp() {
         GeometryFactory f = new GeometryFactory();
-        Random random = new Random(42);
-        Polygon[] stars = new Polygon[10];
-        for (int k = 0; k < 10; k++) {
-            double cx = 5 + random.nextDouble() * 40;
-            double cy = 5 + random.nextDouble() * 40;
-            Coordinate[] cs = new Coordinate[1001];
-            for (int i = 0; i < 1000; i++) {
-                double a = 2 * Math.PI * i / 1000;
-                double r = 2 + 2 * random.nextDouble();
-                cs[i] = new Coordinate(cx + r * Math.cos(a), cy + r * Math.sin(a));
-            }
-            cs[1000] = cs[0];
-            stars[k] = f.createPolygon(cs);
-        }
-        polygons = f.createMultiPolygon(stars);
-        grid = GridGeometry.of(1000, 1000, 0.05);
+        Random random = new Random(GeometryInputs.SEED);
+        polygons = GeometryInputs.stars(random);
+        grid = GeometryInputs.grid();
         coarse = GridGeometry.of(250, 250, 0.2);
         List<Geometry> lines = new ArrayList<>();
         segments = new ArrayList<>();
