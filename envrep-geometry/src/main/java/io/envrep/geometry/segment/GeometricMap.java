@@ -192,6 +192,25 @@ public final class GeometricMap {
      * at the bottom; negative inside polygons): {@link #signedDistance} at
      * {@link io.envrep.core.grid.GridGeometry#cellCenter}. O(cells log segments).
      *
+     * <p>How far the grid SDF is from it (the seed's Problem 3, made precise), for a map of polygons only. Let the
+     * grid be the CENTER rasterisation of the polygons (cell Δ) and its SDF the seed's convention (a free cell: + distance to the
+     * nearest occupied centre; an occupied cell: − distance to the nearest free centre). Let h_in be the largest
+     * distance from a point of the polygons' boundary to the nearest occupied centre, h_out the same to the nearest
+     * free centre. Then at every cell, corners included: a free cell has {@code 0 ≤ grid − exact ≤ h_in}, an occupied
+     * cell {@code 0 ≤ exact − grid ≤ h_out} (occupied centres lie in the obstacles, free ones outside, and from the
+     * boundary point nearest the cell a centre of the right kind is at most h away). Bounds on h:</p>
+     * <ul>
+     *   <li>where every boundary point lies on a disc of radius √2/2·Δ inside the obstacle (for h_in) and one
+     *       outside (for h_out), as along an edge away from corners and thin parts: h ≤ √2·Δ (every such disc
+     *       holds a cell centre);</li>
+     *   <li>near a corner of angle α (the interior angle for h_in, 2π minus it for h_out) whose sides are long
+     *       enough to hold the disc of radius √2/2·Δ tangent to both: h ≤ (√2/2)·Δ·(1 + 1/sin(α/2)), i.e. 1.707·Δ at
+     *       a right angle and 4.78·Δ at 20°. The seed's √2/2·Δ Hausdorff argument does not reach corners: the tests
+     *       measure 1.455·Δ next to a right angle and 3.41·Δ next to a 20° corner;</li>
+     *   <li>no bound in Δ alone exists: a part thinner than a cell may hold no cell centre at all and vanish from
+     *       the grid (the seed's section 3 caveat).</li>
+     * </ul>
+     *
      * @param grid the frame to sample
      * @return one value per cell
      */

@@ -114,7 +114,8 @@ class SegmentDistancesTest {
      * for cells whose nearest boundary point lies on an edge at least 3 cells from its corners. Near corners the
      * seed's Hausdorff argument fails (a wedge can hold no cell centre for a while: this test first found 0.142 m >
      * √2·0.1 m next to a corner), so there only the exact one-sided bound is asserted: outside the polygon the grid
-     * distance, measured to occupied centres that all lie inside it, is never below the exact distance.
+     * distance, measured to occupied centres that all lie inside it, is never below the exact distance. The bounds
+     * that do hold next to corners are the next two tests (and {@link GeometricMap#sampleSignedDistance}).
      */
     @Test
     void gridSdf_isWithinProblem3BoundOfTheExactSdf_awayFromCorners() {
@@ -155,6 +156,155 @@ class SegmentDistancesTest {
             }
         }
         assertTrue(bounded > 5000, "cells checked against the bound: " + bounded);
+    }
+
+    /**
+     * The bound that holds at every cell, corners included (the statement on
+     * {@link GeometricMap#sampleSignedDistance}): with h_in (h_out) the largest distance from a boundary point to the
+     * nearest occupied (free) cell centre, a free cell has 0 ≤ grid − exact ≤ h_in and an occupied cell
+     * 0 ≤ exact − grid ≤ h_out. h is measured on boundary samples 0.01 m apart; distance to a point set is 1-Lipschitz,
+     * so the true h exceeds the sampled one by at most half the spacing, which the assertion adds. Convex and
+     * non-convex (star-shaped, with reflex corners) seeded random polygons, Δ = 0.1 m.
+     */
+    @Test
+    void gridSdf_everywhere_isWithinTheBoundaryToCentresDistance() {
+        Random random = new Random(11L);
+        double res = 0.1;
+        io.envrep.core.grid.GridGeometry g = io.envrep.core.grid.GridGeometry.of(40, 40, res);
+        int checked = 0;
+        for (int k = 0; k < 24; k++) {
+            Geometry polygon = k % 2 == 0 ? randomHull(random) : star(random);
+            if (polygon == null) {
+                continue;
+            }
+            io.envrep.core.grid.OccupancyGrid grid = io.envrep.geometry.raster.PolygonRasterizer.rasterize(polygon, g);
+            io.envrep.core.sdf.SignedDistanceField sdf = io.envrep.core.sdf.SignedDistanceField.compute(grid);
+            double[] exact = GeometricMap.of(polygon).sampleSignedDistance(g);
+            double spacing = 0.01;
+            double hIn = sampledBoundaryToCentres(polygon, g, grid, true, spacing) + spacing / 2;
+            double hOut = sampledBoundaryToCentres(polygon, g, grid, false, spacing) + spacing / 2;
+            for (int r = 0; r < 40; r++) {
+                for (int c = 0; c < 40; c++) {
+                    double gridValue = sdf.signedDistanceMeters(r, c);
+                    double exactValue = exact[r * 40 + c];
+                    String where = "k " + k + " (" + r + ", " + c + ")";
+                    if (grid.isOccupied(r, c)) {
+                        assertTrue(exactValue - gridValue >= -1e-9, where);
+                        assertTrue(exactValue - gridValue <= hOut + 1e-9, where + ": " + (exactValue - gridValue)
+                                + " > h_out " + hOut);
+                    } else {
+                        assertTrue(gridValue - exactValue >= -1e-9, where);
+                        assertTrue(gridValue - exactValue <= hIn + 1e-9, where + ": " + (gridValue - exactValue)
+                                + " > h_in " + hIn);
+                    }
+                    checked++;
+                }
+            }
+        }
+        assertTrue(checked > 30_000, "cells checked: " + checked);
+    }
+
+    /**
+     * Near a corner of angle α the worst case grows like 1/sin(α/2): on wedges (long-sided triangles) at 60 seeded
+     * random positions and headings (measured worst / bound, in Δ: 3.41 / 4.78 at 20°, 1.93 / 2.55 at 45°,
+     * 1.455 / 1.707 at 90°, 1.07 / 1.47 at 135°), every cell near the apex is within (√2/2)·Δ·(1 + 1/sin(α/2)) of the exact SDF
+     * (the disc of radius √2/2·Δ tangent to both sides holds a cell centre), and at a right angle a pinned placement
+     * exceeds √2·Δ, the bound that holds along edges: the Problem 3 argument alone does not reach the corners.
+     */
+    @Test
+    void gridSdf_nearACornerOfAngleAlpha_isWithinTheWedgeBound_andExceedsTheEdgeBoundAtRightAngles() {
+        Random random = new Random(90L);
+        double res = 0.1;
+        io.envrep.core.grid.GridGeometry g = io.envrep.core.grid.GridGeometry.of(48, 48, res);
+        for (double degrees : new double[] {20, 45, 90, 135}) {
+            double alpha = Math.toRadians(degrees);
+            double bound = Math.sqrt(2) / 2 * res * (1 + 1 / Math.sin(alpha / 2));
+            double worst = 0;
+            for (int trial = 0; trial <= 60; trial++) {
+                Coordinate apex = new Coordinate(2.4 + random.nextDouble() * res, 2.4 + random.nextDouble() * res);
+                double theta = random.nextDouble() * 2 * Math.PI;
+                if (trial == 60) {
+                    // pinned: the worst of 1500 random right-angle placements found by a search (1.455 Δ)
+                    apex = new Coordinate(2.4 + 0.035923654437162944 * res, 2.4 + 0.04489029342183237 * res);
+                    theta = 5.456599816421757;
+                }
+                double side = 20;
+                Polygon wedge = F.createPolygon(new Coordinate[] {apex,
+                    new Coordinate(apex.x + side * Math.cos(theta), apex.y + side * Math.sin(theta)),
+                    new Coordinate(apex.x + side * Math.cos(theta + alpha), apex.y + side * Math.sin(theta + alpha)),
+                    apex});
+                io.envrep.core.grid.OccupancyGrid grid = io.envrep.geometry.raster.PolygonRasterizer.rasterize(wedge,
+                        g);
+                io.envrep.core.sdf.SignedDistanceField sdf = io.envrep.core.sdf.SignedDistanceField.compute(grid);
+                double[] exact = GeometricMap.of(wedge).sampleSignedDistance(g);
+                for (int r = 0; r < 48; r++) {
+                    for (int c = 0; c < 48; c++) {
+                        io.envrep.core.grid.WorldPoint w = g.cellCenter(r, c);
+                        // cells near the apex: the grid window clips the wedge's far part, not this neighbourhood
+                        if (Math.hypot(w.x() - apex.x, w.y() - apex.y) > 1.2) {
+                            continue;
+                        }
+                        double diff = Math.abs(sdf.signedDistanceMeters(r, c) - exact[r * 48 + c]);
+                        assertTrue(diff <= bound + 1e-9, degrees + "° trial " + trial + ": " + diff + " > " + bound);
+                        worst = Math.max(worst, diff);
+                    }
+                }
+            }
+            if (degrees == 90) {
+                assertTrue(worst > Math.sqrt(2) * res, "right-angle worst " + worst);
+            }
+        }
+    }
+
+    private static Geometry randomHull(Random random) {
+        Coordinate[] pts = new Coordinate[8];
+        for (int i = 0; i < 8; i++) {
+            pts[i] = new Coordinate(1 + random.nextDouble() * 2, 1 + random.nextDouble() * 2);
+        }
+        Geometry hull = new org.locationtech.jts.algorithm.ConvexHull(pts, F).getConvexHull();
+        return hull instanceof Polygon && hull.getArea() >= 0.5 ? hull : null;
+    }
+
+    private static Geometry star(Random random) {
+        int n = 5 + random.nextInt(10);
+        Coordinate[] cs = new Coordinate[n + 1];
+        for (int i = 0; i < n; i++) {
+            double a = 2 * Math.PI * (i + 0.8 * random.nextDouble()) / n;
+            double r = 0.5 + 1.2 * random.nextDouble();
+            cs[i] = new Coordinate(2 + r * Math.cos(a), 2 + r * Math.sin(a));
+        }
+        cs[n] = cs[0];
+        return F.createPolygon(cs);
+    }
+
+    /** The largest distance from a boundary sample (spacing apart along every edge) to an occupied / free centre. */
+    private static double sampledBoundaryToCentres(Geometry polygon, io.envrep.core.grid.GridGeometry g,
+            io.envrep.core.grid.OccupancyGrid grid, boolean occupied, double spacing) {
+        List<Coordinate> centres = new ArrayList<>();
+        for (int r = 0; r < g.rows(); r++) {
+            for (int c = 0; c < g.cols(); c++) {
+                if (grid.isOccupied(r, c) == occupied) {
+                    io.envrep.core.grid.WorldPoint w = g.cellCenter(r, c);
+                    centres.add(new Coordinate(w.x(), w.y()));
+                }
+            }
+        }
+        double worst = 0;
+        Coordinate[] ring = ((Polygon) polygon).getExteriorRing().getCoordinates();
+        for (int e = 0; e + 1 < ring.length; e++) {
+            int steps = (int) Math.ceil(ring[e].distance(ring[e + 1]) / spacing);
+            for (int t = 0; t <= steps; t++) {
+                double f = (double) t / steps;
+                Coordinate q = new Coordinate(ring[e].x + f * (ring[e + 1].x - ring[e].x),
+                        ring[e].y + f * (ring[e + 1].y - ring[e].y));
+                double best = Double.POSITIVE_INFINITY;
+                for (Coordinate c : centres) {
+                    best = Math.min(best, q.distance(c));
+                }
+                worst = Math.max(worst, best);
+            }
+        }
+        return worst;
     }
 
     /** Overlapping polygons: distances are to the boundary of their union, not to the hidden inner edges. */
