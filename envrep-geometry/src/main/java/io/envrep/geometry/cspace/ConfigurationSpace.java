@@ -112,8 +112,9 @@ public final class ConfigurationSpace {
             if (o.isEmpty()) {
                 continue;
             }
+            boolean convex = o instanceof Polygon && isConvex((Polygon) o);
             for (Polygon piece : pieces) {
-                if (o instanceof Polygon && isConvex((Polygon) o)) {
+                if (convex) {
                     parts.add(convexSum(o.getCoordinates(), piece.getCoordinates(), f));
                 } else {
                     // the obstacle, shifted by one point of the piece (to cover its interior), and every edge of
@@ -156,12 +157,9 @@ public final class ConfigurationSpace {
         return copy;
     }
 
+    /** Convex without holes, tested in O(n) (ConvexMinkowskiSum.isConvexRing) so that the convex case stays O(n + m). */
     private static boolean isConvex(Polygon p) {
-        if (p.getNumInteriorRing() > 0) {
-            return false;
-        }
-        Geometry hull = p.convexHull();
-        return Math.abs(hull.getArea() - p.getArea()) <= 1e-12 * Math.max(1, hull.getArea());
+        return p.getNumInteriorRing() == 0 && ConvexMinkowskiSum.isConvexRing(p.getExteriorRing().getCoordinates());
     }
 
     private static List<Polygon> triangles(Polygon p) {

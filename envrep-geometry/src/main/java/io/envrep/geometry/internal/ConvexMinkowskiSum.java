@@ -80,6 +80,74 @@ public final class ConvexMinkowskiSum {
     }
 
     /**
+     * Whether a closed ring bounds a convex polygon, in O(n) (no hull): after dropping repeated points, every turn
+     * is to the side of the ring's orientation or straight (exact orientation tests), and the boundary winds once
+     * around the interior (the sign of the edges' y steps changes exactly twice, which rules out a star that turns
+     * the same way throughout). A turn the other way is accepted when its vertex lies within
+     * {@code 1e-12 · max(1, |largest coordinate|)} of its neighbours' chord: the rounding of a rotated convex
+     * polygon, which {@link #sum} then drops as it drops collinear vertices.
+     *
+     * @param ring a closed ring (first point repeated last); not modified
+     * @return true if convex with a non-zero area
+     */
+    public static boolean isConvexRing(Coordinate[] ring) {
+        int n = ring.length - 1;
+        Coordinate[] v = new Coordinate[Math.max(n, 0)];
+        int k = 0;
+        double scale = 1;
+        for (int i = 0; i < n; i++) {
+            if (k == 0 || !ring[i].equals2D(v[k - 1])) {
+                v[k++] = ring[i];
+            }
+            scale = Math.max(scale, Math.max(Math.abs(ring[i].x), Math.abs(ring[i].y)));
+        }
+        if (k > 1 && v[0].equals2D(v[k - 1])) {
+            k--;
+        }
+        if (k < 3) {
+            return false;
+        }
+        double signedArea = org.locationtech.jts.algorithm.Area.ofRingSigned(ring);
+        if (signedArea == 0) {
+            return false;
+        }
+        // JTS: positive signed area for a clockwise ring
+        int expected = signedArea < 0 ? Orientation.COUNTERCLOCKWISE : Orientation.CLOCKWISE;
+        double tolerance = 1e-12 * scale;
+        int changes = 0;
+        int lastSign = 0;
+        for (int i = 0; i < k; i++) {
+            Coordinate prev = v[(i + k - 1) % k];
+            Coordinate here = v[i];
+            Coordinate next = v[(i + 1) % k];
+            int turn = Orientation.index(prev, here, next);
+            if (turn != expected && turn != Orientation.COLLINEAR
+                    && org.locationtech.jts.algorithm.Distance.pointToSegment(here, prev, next) > tolerance) {
+                return false;
+            }
+            double dy = next.y - here.y;
+            int sign = dy > 0 ? 1 : dy < 0 ? -1 : 0;
+            if (sign != 0) {
+                if (lastSign != 0 && sign != lastSign) {
+                    changes++;
+                }
+                lastSign = sign;
+            }
+        }
+        // close the cycle: compare the last non-zero sign with the first
+        for (int i = 0; i < k; i++) {
+            double dy = v[(i + 1) % k].y - v[i].y;
+            if (dy != 0) {
+                if ((dy > 0 ? 1 : -1) != lastSign) {
+                    changes++;
+                }
+                break;
+            }
+        }
+        return changes == 2;
+    }
+
+    /**
      * The sign of the cross product of the edge directions {@code (p1 - p0) × (q1 - q0)}: positive when q's edge
      * turns counter-clockwise from p's (p's edge comes first in angular order).
      */

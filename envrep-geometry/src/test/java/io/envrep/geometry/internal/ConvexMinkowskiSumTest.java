@@ -147,6 +147,61 @@ class ConvexMinkowskiSumTest {
             new Coordinate(0, 2)}, ConvexMinkowskiSum.sum(square, square));
     }
 
+    /**
+     * The linear convexity test agrees with the hull criterion (area of the convex hull equals the polygon's) on
+     * random stars (mostly non-convex) and random convex polygons, in either orientation, rotated in floating point,
+     * with collinear and repeated vertices.
+     */
+    @Property(tries = 2000, seed = "77")
+    void isConvexRing_agreesWithTheHullAreaCriterion(@ForAll long seed, @ForAll @IntRange(min = 3, max = 12) int n) {
+        Random random = new Random(seed);
+        Coordinate[] ring;
+        if (random.nextBoolean()) {
+            ring = new Coordinate[n + 1];
+            for (int i = 0; i < n; i++) {
+                double a = 2 * Math.PI * (i + 0.9 * random.nextDouble()) / n;
+                double r = 1 + (random.nextInt(4) == 0 ? 0 : random.nextDouble());
+                ring[i] = new Coordinate(r * Math.cos(a), r * Math.sin(a));
+            }
+            ring[n] = ring[0];
+        } else {
+            Coordinate[] cycle = messyConvexCycle(random, 3 + n, 1000);
+            if (cycle.length < 3 || MinkowskiOracle.hullOfSums(cycle, new Coordinate[] {new Coordinate()})
+                    .getArea() == 0) {
+                return;
+            }
+            Coordinate[] rotatedCycle = rotated(cycle, random.nextDouble() * 7);
+            ring = Arrays.copyOf(rotatedCycle, rotatedCycle.length + 1);
+            ring[rotatedCycle.length] = rotatedCycle[0];
+            if (rotatedCycle[0].equals2D(rotatedCycle[rotatedCycle.length - 1])) {
+                ring = rotatedCycle;
+            }
+        }
+        if (random.nextBoolean()) {
+            Collections.reverse(Arrays.asList(ring));
+        }
+        Polygon p = F.createPolygon(ring);
+        boolean hullCriterion = Math.abs(p.convexHull().getArea() - p.getArea()) <= 1e-12 * Math.max(1,
+                p.convexHull().getArea());
+        assertEquals(hullCriterion, ConvexMinkowskiSum.isConvexRing(ring), p::toString);
+    }
+
+    /** A pentagram turns the same way at every vertex but winds twice: not convex. */
+    @Test
+    void isConvexRing_pentagram_isNotConvex() {
+        Coordinate[] ring = new Coordinate[6];
+        for (int i = 0; i < 5; i++) {
+            double a = 2 * Math.PI * 2 * i / 5;
+            ring[i] = new Coordinate(Math.cos(a), Math.sin(a));
+        }
+        ring[5] = ring[0];
+        assertTrue(!ConvexMinkowskiSum.isConvexRing(ring));
+        assertTrue(ConvexMinkowskiSum.isConvexRing(new Coordinate[] {new Coordinate(0, 0), new Coordinate(1, 0),
+            new Coordinate(2, 0), new Coordinate(2, 1), new Coordinate(2, 1), new Coordinate(0, 0)}));
+        assertTrue(!ConvexMinkowskiSum.isConvexRing(new Coordinate[] {new Coordinate(0, 0), new Coordinate(1, 0),
+            new Coordinate(2, 0), new Coordinate(0, 0)}), "zero area");
+    }
+
     private static Coordinate[] ellipse(Random random, int n, double radius) {
         double[] angles = new double[n];
         for (int i = 0; i < n; i++) {
