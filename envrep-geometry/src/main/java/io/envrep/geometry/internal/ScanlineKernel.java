@@ -13,8 +13,9 @@ import java.util.Arrays;
  * are kept in crossing order from row to row. The edges of a valid polygon do not cross, so the survivors of the
  * previous row stay in order and only the edges that start on a row are sorted and merged in; if the order is
  * broken anyway (crossing rings of an invalid polygon) the survivors are sorted again, and a row with a NaN
- * crossing falls back to {@link Arrays#sort}. The crossings, and so the cells, are bit for bit those of testing
- * every edge on every row. O(edges log edges + rows + active edges summed over rows + filled cells) per polygon.
+ * crossing falls back to {@link Arrays#sort}. A crossing's first column is guessed from the even spacing of the
+ * centres and corrected by exact comparisons (not a binary search per crossing). The crossings, and so the cells,
+ * are bit for bit those of testing every edge on every row. O(edges log edges + rows + active edges summed over rows + filled cells) per polygon.
  *
  * <p>DESIGN NOTE: the first kernel tested every edge of the polygon on every row of its y range and sorted the
  * crossings with {@link Arrays#sort}: 10 star polygons of 1000 vertices into 1000 x 1000 cells took about 13-14 ms
@@ -101,6 +102,8 @@ public final class ScanlineKernel {
         int[] scratch = new int[e];
         double[] scratchX = new double[e];
         double[] nanRow = null;
+        // centres are (nearly) evenly spaced: a column index guessed from x and corrected by exact comparisons
+        double inverseStep = cols > 1 && xs[cols - 1] > xs[0] ? (cols - 1) / (xs[cols - 1] - xs[0]) : 0;
         int count = 0;
         for (int r = first[starting[0]]; r < lastRow; r++) {
             double py = ys[r];
@@ -154,8 +157,8 @@ public final class ScanlineKernel {
             }
             int offset = r * cols;
             for (int p = 0; p + 1 < count; p += 2) {
-                int from = firstAbove(xs, crossings[p]);
-                int to = firstAbove(xs, crossings[p + 1]);
+                int from = firstAbove(xs, crossings[p], inverseStep);
+                int to = firstAbove(xs, crossings[p + 1], inverseStep);
                 for (int c = from; c < to; c++) {
                     codes[offset + c] = mark;
                 }
@@ -270,18 +273,24 @@ public final class ScanlineKernel {
         return lo;
     }
 
-    /** The first index whose centre is strictly greater than x (centres ascend); xs.length if none. */
-    private static int firstAbove(double[] xs, double x) {
-        int lo = 0;
-        int hi = xs.length;
-        while (lo < hi) {
-            int mid = (lo + hi) >>> 1;
-            if (xs[mid] > x) {
-                hi = mid;
-            } else {
-                lo = mid + 1;
-            }
+    /**
+     * The first index whose centre is strictly greater than x (centres ascend); xs.length if none or if x is NaN.
+     * The index is guessed from x on the evenly spaced centres and then moved by exact comparisons to the answer
+     * of a binary search, in O(1) when the guess is off by at most a few cells.
+     */
+    private static int firstAbove(double[] xs, double x, double inverseStep) {
+        int n = xs.length;
+        if (x != x) {
+            return n;
         }
-        return lo;
+        double guess = (x - xs[0]) * inverseStep;
+        int i = !(guess > -1) ? 0 : guess >= n ? n : (int) guess + 1;
+        while (i > 0 && xs[i - 1] > x) {
+            i--;
+        }
+        while (i < n && xs[i] <= x) {
+            i++;
+        }
+        return i;
     }
 }
