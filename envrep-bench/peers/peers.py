@@ -3,7 +3,7 @@
 
   peers.py time OUTDIR MAP.npy...       -> OUTDIR/peers.json (median of 5 runs after 1 warm-up)
   peers.py fillpoly OUTDIR              -> OUTDIR/peers-geometry.json: cv2.fillPoly on OUTDIR/geometry/polygons.wkt,
-                                           timed (median of 25 runs after 1 warm-up) and compared cell by cell with
+                                           timed (median of 101 runs after 1 warm-up) and compared cell by cell with
                                            OUTDIR/geometry/envrep-center.npy
   peers.py report OUTDIR --command CMD  -> joins OUTDIR/jmh-*.json with peers.json and OUTDIR/geometry-jmh.json
                                            with peers-geometry.json (each part if present), prints and writes
@@ -121,7 +121,7 @@ def cmd_time(outdir, maps):
 
 # --- Rasterisation: envrep's scanline CENTER rule against cv2.fillPoly on the same polygons --------------------------
 
-FILL_RUNS = 25   # fillPoly takes milliseconds: more runs for a stable median
+FILL_RUNS = 101  # fillPoly takes milliseconds: many runs for a stable median on a busy machine
 FILL_SHIFT = 16  # fractional bits of the fixed-point vertices (OpenCV's maximum, XY_SHIFT)
 
 
