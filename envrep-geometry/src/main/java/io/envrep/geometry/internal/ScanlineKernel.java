@@ -17,9 +17,13 @@ import java.util.Arrays;
  * centres and corrected by exact comparisons (not a binary search per crossing). The crossings, and so the cells,
  * are bit for bit those of testing every edge on every row. O(edges log edges + rows + active edges summed over rows + filled cells) per polygon.
  *
- * <p>DESIGN NOTE: the first kernel tested every edge of the polygon on every row of its y range and sorted the
- * crossings with {@link Arrays#sort}: 10 star polygons of 1000 vertices into 1000 x 1000 cells took about 13-14 ms
- * (JMH {@code GeometryBenchmark.rasterizeScanline}), 4.4x OpenCV's {@code fillPoly} (docs/benchmarks.md).
+ * <p>DESIGN NOTE: the first kernel tested every edge of the polygon on every row of its y range, sorted the
+ * crossings with {@link Arrays#sort} and binary-searched each crossing's column: 10 star polygons of 1000 vertices
+ * into 1000 x 1000 cells took a median 14.3 ms (JMH {@code GeometryBenchmark.rasterizeScanline}), 4.45x OpenCV's
+ * {@code fillPoly} on the same polygons. With the active edge table and the guessed columns: 7.1 ms, 2.4x
+ * {@code fillPoly} (medians of three runs each of {@code envrep-bench/peers/run.sh --geometry-only},
+ * docs/benchmarks.md). A stand-alone (not JMH) timing of this kernel against the old one in one process put the
+ * active edge table alone at 0.6-0.9x the old kernel's time, and with the guessed columns at 0.30-0.35x.
  */
 public final class ScanlineKernel {
 
