@@ -226,18 +226,6 @@ public final class DistanceKernels {
     private static final int COLUMN_BAND = 256;
     /** Cells per band of the parallel row pass. */
     private static final int ROW_BAND_CELLS = 1 << 16;
-    /** The codes whose flag is set, ascending. */
-    private static int[] seedCodes(boolean[] seed) {
-        int n = 0;
-        int[] codes = new int[256];
-        for (int i = 0; i < 256; i++) {
-            if (seed[i]) {
-                codes[n++] = i;
-            }
-        }
-        return java.util.Arrays.copyOf(codes, n);
-    }
-
     /** Marks a position without a parabola in {@link #buildEnvelope}. */
     private static final int ABSENT = Integer.MAX_VALUE;
 
@@ -262,36 +250,32 @@ public final class DistanceKernels {
     /** The top-down half of the column pass: distance to the nearest seed at or below each cell's row index. */
     private static void downward(byte[] codes, int rows, int cols, boolean[] seed, int[] out, int c0, int c1,
             int none) {
+        int[] start = startValues(seed, none);
         for (int c = c0; c < c1; c++) {
-            out[c] = seed[codes[c] & 0xFF] ? 0 : none;
+            out[c] = start[codes[c] & 0xFF];
         }
-        int[] seedCodes = seedCodes(seed);
-        if (seedCodes.length <= 2) {
-            // DESIGN NOTE: with one or two seed codes the test is arithmetic on the signed byte: x | -x has its sign
-            // bit set iff x != 0, so keep is -1 unless b is a seed code. No table lookup and no branch: 21 ms for
-            // this loop on a 4096^2 grid against 47 ms with a conditional, in a stand-alone measurement.
-            int v1 = seedCodes.length == 0 ? 1000 : (byte) seedCodes[0]; // 1000 equals no byte
-            int v2 = seedCodes.length < 2 ? v1 : (byte) seedCodes[1];
-            for (int r = 1; r < rows; r++) {
-                int offset = r * cols;
-                int above = offset - cols;
-                for (int c = c0; c < c1; c++) {
-                    int b = codes[offset + c];
-                    int x1 = b ^ v1;
-                    int x2 = b ^ v2;
-                    int keep = ((x1 | -x1) & (x2 | -x2)) >> 31;
-                    out[offset + c] = Math.min(out[above + c] + 1, none) & keep;
-                }
-            }
-        } else {
-            for (int r = 1; r < rows; r++) {
-                int offset = r * cols;
-                int above = offset - cols;
-                for (int c = c0; c < c1; c++) {
-                    out[offset + c] = seed[codes[offset + c] & 0xFF] ? 0 : Math.min(out[above + c] + 1, none);
-                }
+        for (int r = 1; r < rows; r++) {
+            int offset = r * cols;
+            int above = offset - cols;
+            for (int c = c0; c < c1; c++) {
+                out[offset + c] = Math.min(out[above + c] + 1, start[codes[offset + c] & 0xFF]);
             }
         }
+    }
+
+    /**
+     * The column pass's start value per cell code: 0 for a seed, {@code none} otherwise. DESIGN NOTE: the top-down
+     * step is then {@code min(above + 1, start[code])}, one table load and no branch. It replaced a test on the
+     * signed byte with sign-bit masks (itself faster than a conditional: 21 ms against 47 ms stand-alone): 0.90 ms
+     * against 2.76 ms at 1024^2 and 18.6 ms against 41.7 ms at 4096^2 for the top-down half alone (a scratch JMH
+     * run on the office maps, sequential, on a loaded machine).
+     */
+    private static int[] startValues(boolean[] seed, int none) {
+        int[] start = new int[256];
+        for (int i = 0; i < 256; i++) {
+            start[i] = seed[i] ? 0 : none;
+        }
+        return start;
     }
 
     /** The bottom-up half for one row (row r + 1 already final): the nearest seed in either direction. */
