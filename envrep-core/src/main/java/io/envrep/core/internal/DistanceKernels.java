@@ -93,6 +93,26 @@ public final class DistanceKernels {
     public static void squaredEuclidean(byte[] codes, int rows, int cols, boolean[] seed, int[] out, int[] features,
             ForkJoinPool pool) {
         final int none = rows;
+        if (features == null) {
+            int[] squares = new int[2 * cols - 1];
+            for (int i = 0; i < squares.length; i++) {
+                int d = i - (cols - 1);
+                squares[i] = d * d;
+            }
+            boolean seeded = columnsThenRows(codes, rows, cols, seed, out, none, pool, unseeded -> {
+                RunScratch scratch = new RunScratch(cols, squares);
+                return (vertical, top, count) -> {
+                    for (int i = 0; i < count; i++) {
+                        euclideanRowByRuns(vertical, i * cols, out, (top + i) * cols, cols, none, unseeded,
+                                scratch);
+                    }
+                };
+            });
+            if (!seeded) {
+                java.util.Arrays.fill(out, NO_SEED);
+            }
+            return;
+        }
         if (pool == null) {
             RowScratch scratch = new RowScratch(cols);
             boolean seeded = fusedBottomUp(codes, rows, cols, seed, out, none, (lower, upper) -> {
@@ -182,6 +202,296 @@ public final class DistanceKernels {
             throw new IllegalArgumentException("grid of " + rows + " x " + cols
                     + " cells is too large for exact border distances in an int: (2 rows)^2 + (2 cols + 1)^2 must be"
                     + " <= " + Integer.MAX_VALUE + ", got " + (r * r + c * c));
+        }
+    }
+
+    /** Rows finished together by the bottom-up half of {@link #columnsThenRows}. */
+    private static final int BLOCK = 4;
+    /** Fewest rows per band of the parallel {@link #columnsThenRows}. */
+    private static final int MIN_BAND_ROWS = 32;
+
+    /** The row pass of {@link #columnsThenRows}: makes one worker, with its own scratch, per band of rows. */
+    @FunctionalInterface
+    private interface RowPass {
+        /**
+         * A worker.
+         *
+         * @param unseeded whether some column has no seed at all (its vertical distance is "none" in every row)
+         */
+        RowWorker worker(boolean unseeded);
+    }
+
+    /** Finishes rows whose vertical distances are known. */
+    @FunctionalInterface
+    private interface RowWorker {
+        /** Rows {@code top .. top + count - 1}, {@code count <= BLOCK}; row {@code top + i}'s vertical distances
+         * are {@code vertical[i * cols ...]}. */
+        void rows(int[] vertical, int top, int count);
+    }
+
+    /**
+     * The column pass (vertical distance to the nearest seed of the same column, {@code none} for a column without
+     * seed) fused with a row pass, in two passes over the output. DESIGN NOTE: a top-down half writes the distance
+     * to the nearest seed above into {@code out}; a bottom-up half then finishes {@link #BLOCK} rows at a time
+     * into a small scratch (the nearest seed below comes from the row below) and hands them to the row pass while
+     * they are in cache, which writes {@code out}. With a pool the rows are cut into bands that run both halves
+     * independently; between the halves, per column, the last seed of each band above (from its bottom row) and
+     * the first seed of each band below (a binary search in the band's top-down distances, which stay "none" down
+     * to the first seed) give every band the seeds outside it. The parallel version thus makes the same two passes
+     * instead of three (column pass in bands of columns, then the row pass in bands of rows), and every cell gets
+     * the same integer as sequentially.
+     *
+     * @return false if the grid has no seed (then {@code out} is left partly written; the caller fills it)
+     */
+    private static boolean columnsThenRows(byte[] codes, int rows, int cols, boolean[] seed, int[] out, int none,
+            ForkJoinPool pool, RowPass pass) {
+        int[] start = startValues(seed, none);
+        int bands = pool == null ? 1 : Math.min(4 * pool.getParallelism(), rows / MIN_BAND_ROWS);
+        if (bands <= 1) {
+            downwardRows(codes, cols, start, out, 0, rows);
+            int last = (rows - 1) * cols;
+            if (!anyColumnHasSeed(out, last, cols, none)) {
+                return false;
+            }
+            int[] below = new int[cols];
+            java.util.Arrays.fill(below, none);
+            upwardRows(out, cols, 0, rows, null, below, pass.worker(!allColumnsHaveSeed(out, last, cols, none)));
+            return true;
+        }
+        int[] tops = new int[bands + 1];
+        for (int b = 0; b <= bands; b++) {
+            tops[b] = (int) ((long) rows * b / bands);
+        }
+        Bands.run(pool, bands, 1, (b0, b1) -> {
+            for (int b = b0; b < b1; b++) {
+                downwardRows(codes, cols, start, out, tops[b], tops[b + 1]);
+            }
+        });
+        // above[b][c]: distance from band b's top row to the nearest seed above the band; below[b][c]: from the row
+        // under band b to the nearest seed at or below it; both at most none
+        int[][] above = new int[bands][cols];
+        int[][] below = new int[bands][cols];
+        java.util.Arrays.fill(above[0], none);
+        // a band has a seed in a column iff its bottom row's top-down distance there is finite
+        boolean seeded = false;
+        for (int b = 0; b < bands; b++) {
+            seeded |= anyColumnHasSeed(out, (tops[b + 1] - 1) * cols, cols, none);
+        }
+        if (!seeded) {
+            return false;
+        }
+        for (int b = 1; b < bands; b++) {
+            int height = tops[b] - tops[b - 1];
+            int bottom = (tops[b] - 1) * cols;
+            for (int c = 0; c < cols; c++) {
+                int d = out[bottom + c];
+                above[b][c] = d != none ? d + 1 : Math.min(none, above[b - 1][c] + height);
+            }
+        }
+        java.util.Arrays.fill(below[bands - 1], none);
+        boolean unseeded = false;
+        for (int b = bands - 2; b >= 0; b--) {
+            int top = tops[b + 1];
+            int end = tops[b + 2];
+            int height = end - top;
+            int bottom = (end - 1) * cols;
+            for (int c = 0; c < cols; c++) {
+                if (out[bottom + c] == none) {
+                    below[b][c] = Math.min(none, below[b + 1][c] + height);
+                } else {
+                    // the first row of the band whose top-down distance is finite holds its first seed
+                    int lo = top;
+                    int hi = end - 1;
+                    while (lo < hi) {
+                        int mid = (lo + hi) >>> 1;
+                        if (out[mid * cols + c] == none) {
+                            lo = mid + 1;
+                        } else {
+                            hi = mid;
+                        }
+                    }
+                    below[b][c] = lo - top;
+                }
+            }
+        }
+        for (int c = 0; c < cols; c++) {
+            unseeded |= Math.min(above[bands - 1][c], out[(rows - 1) * cols + c]) == none;
+        }
+        boolean someUnseeded = unseeded;
+        Bands.run(pool, bands, 1, (b0, b1) -> {
+            for (int b = b0; b < b1; b++) {
+                upwardRows(out, cols, tops[b], tops[b + 1], b == 0 ? null : above[b], below[b].clone(),
+                        pass.worker(someUnseeded));
+            }
+        });
+        return true;
+    }
+
+    /** The top-down half of the column pass over rows {@code [r0, r1)}, as if no seed were above row r0. */
+    private static void downwardRows(byte[] codes, int cols, int[] start, int[] out, int r0, int r1) {
+        int first = r0 * cols;
+        for (int c = 0; c < cols; c++) {
+            out[first + c] = start[codes[first + c] & 0xFF];
+        }
+        for (int r = r0 + 1; r < r1; r++) {
+            int offset = r * cols;
+            int up = offset - cols;
+            for (int c = 0; c < cols; c++) {
+                out[offset + c] = Math.min(out[up + c] + 1, start[codes[offset + c] & 0xFF]);
+            }
+        }
+    }
+
+    /**
+     * The bottom-up half over rows {@code [r0, r1)}, {@link #BLOCK} rows at a time, each block then handed to the
+     * worker. {@code above} (null for none) is the distance from row r0 to the nearest seed above the rows,
+     * {@code below} the vertical distance of row r1 (modified).
+     */
+    private static void upwardRows(int[] out, int cols, int r0, int r1, int[] above, int[] below,
+            RowWorker worker) {
+        int[] vertical = new int[BLOCK * cols];
+        System.arraycopy(below, 0, vertical, 0, cols);
+        for (int end = r1; end > r0;) {
+            int count = Math.min(BLOCK, end - r0);
+            int top = end - count;
+            for (int i = count - 1; i >= 0; i--) {
+                int offset = (top + i) * cols;
+                int to = i * cols;
+                // the row below is the previous block's first row (vertical[0 ..]) or this block's next row
+                int from = i == count - 1 ? 0 : to + cols;
+                if (above == null) {
+                    for (int c = 0; c < cols; c++) {
+                        vertical[to + c] = Math.min(out[offset + c], vertical[from + c] + 1);
+                    }
+                } else {
+                    int d = top + i - r0;
+                    for (int c = 0; c < cols; c++) {
+                        vertical[to + c] = Math.min(Math.min(out[offset + c], above[c] + d), vertical[from + c] + 1);
+                    }
+                }
+            }
+            worker.rows(vertical, top, count);
+            end = top;
+        }
+    }
+
+    /** Whether row {@code offset} of a finished column pass has a seed in every column. */
+    private static boolean allColumnsHaveSeed(int[] vertical, int offset, int cols, int none) {
+        for (int c = 0; c < cols; c++) {
+            if (vertical[offset + c] == none) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /** Scratch of one worker for {@link #euclideanRowByRuns}, reused for every row. */
+    private static final class RunScratch {
+        final int[] sites;
+        final int[] site;
+        final int[] start;
+        final int[] squares;
+
+        RunScratch(int cols, int[] squares) {
+            sites = new int[cols];
+            site = new int[cols];
+            start = new int[cols + 1];
+            this.squares = squares;
+        }
+    }
+
+    /**
+     * The Euclidean row pass by runs of equal vertical distance. DESIGN NOTE: along a row of an office map the
+     * column pass's g changes at only 1.4 % (4096^2) to 5.4 % (1024^2) of the cells. Inside a run of equal g, the
+     * run's own cells give every cell {@code g^2}; outside, a run is never nearer than through its end cell, and at
+     * a boundary between two runs the end cell with the larger g is beaten beyond the boundary by the cell across
+     * it (equal step, lower height). So {@code d(u) = min(g(u)^2, E(u))} where E is the lower envelope of the
+     * parabolas at one cell per boundary (the side with the smaller g): Meijster's scan over about 1.4-5.4 % of the
+     * cells instead of all, then a branch-free fill {@code min(g(u)^2, (u - s)^2 + g(s)^2)} per envelope interval,
+     * with (u - s)^2 from a table. At 4096^2 the row pass went from about 170 ms to 35-45 ms, the whole transform
+     * from about 350 ms to 55-60 ms (fastest samples of scratch JMH runs on a loaded machine).
+     *
+     * @param g        vertical distances, row at {@code go}; not modified
+     * @param out      receives the squared distances at {@code oo}
+     * @param unseeded whether some column has no seed (g is none there: no own term, no site)
+     */
+    private static void euclideanRowByRuns(int[] g, int go, int[] out, int oo, int cols, int none,
+            boolean unseeded, RunScratch scratch) {
+        int[] sites = scratch.sites;
+        int[] site = scratch.site;
+        int[] start = scratch.start;
+        int[] squares = scratch.squares;
+        int n = 0;
+        int prev = g[go];
+        for (int u = 1; u < cols; u++) {
+            int x = g[go + u];
+            if (x != prev) {
+                // a one-cell run lower than both neighbours is chosen by both its boundaries: keep it once
+                int chosen = x < prev ? u : u - 1;
+                if (n == 0 || sites[n - 1] != chosen) {
+                    sites[n++] = chosen;
+                }
+                prev = x;
+            }
+        }
+        int k = -1;
+        for (int i = 0; i < n; i++) {
+            int u = sites[i];
+            int gu = g[go + u];
+            int fu = gu * gu;
+            while (k >= 0) {
+                int s = site[k];
+                long t = start[k];
+                int gs = g[go + s];
+                if ((t - s) * (t - s) + (long) gs * gs > (t - u) * (t - u) + fu) {
+                    k--;
+                } else {
+                    break;
+                }
+            }
+            if (k < 0) {
+                k = 0;
+                site[0] = u;
+                start[0] = 0;
+            } else {
+                // exact integer separator, >= start[k] >= 0 after the pop loop, so truncation is the floor; the
+                // numerator fits in an int since u^2 + g(u)^2 does (requireEuclideanFits)
+                int s = site[k];
+                int gs = g[go + s];
+                int q = (u * u - s * s + fu - gs * gs) / (2 * (u - s));
+                if (q < cols - 1) {
+                    k++;
+                    site[k] = u;
+                    start[k] = q + 1;
+                }
+            }
+        }
+        if (k < 0) {
+            // a single run, of a column distance (all columns without seed is excluded by the caller)
+            int own = g[go] * g[go];
+            java.util.Arrays.fill(out, oo, oo + cols, own);
+            return;
+        }
+        start[k + 1] = cols;
+        for (int j = 0; j <= k; j++) {
+            int s = site[j];
+            int gs = g[go + s];
+            int height = gs * gs;
+            int from = start[j];
+            int to = start[j + 1];
+            int shift = cols - 1 - s;
+            if (!unseeded) {
+                for (int u = from; u < to; u++) {
+                    int own = g[go + u];
+                    out[oo + u] = Math.min(own * own, squares[u + shift] + height);
+                }
+            } else {
+                for (int u = from; u < to; u++) {
+                    int own = g[go + u];
+                    int e = squares[u + shift] + height;
+                    out[oo + u] = own == none ? e : Math.min(own * own, e);
+                }
+            }
         }
     }
 
@@ -445,64 +755,70 @@ public final class DistanceKernels {
     public static void manhattan(byte[] codes, int rows, int cols, boolean[] seed, int[] out, ForkJoinPool pool) {
         // a column without a seed must not look near: "far" exceeds every real L1 distance
         final int far = rows + cols;
-        if (pool == null) {
-            boolean seeded = fusedBottomUp(codes, rows, cols, seed, out, far, (lower, upper) -> {
-                if (lower < upper) {
-                    manhattanRowPair(out, lower * cols, upper * cols, cols, far);
-                } else {
-                    manhattanRow(out, upper * cols, cols, far);
-                }
-            });
-            if (!seeded) {
-                java.util.Arrays.fill(out, NO_SEED);
-            }
-            return;
-        }
-        Bands.run(pool, cols, COLUMN_BAND, (c0, c1) -> verticalDistances(codes, rows, cols, seed, out, c0, c1, far));
-        if (!anyColumnHasSeed(out, 0, cols, far)) {
+        boolean seeded = columnsThenRows(codes, rows, cols, seed, out, far, pool,
+                unseeded -> (vertical, top, count) -> {
+                    if (count == 4) {
+                        manhattanRows4(vertical, out, top * cols, cols, far);
+                    } else {
+                        for (int i = 0; i < count; i++) {
+                            manhattanRow(vertical, i * cols, out, (top + i) * cols, cols, far);
+                        }
+                    }
+                });
+        if (!seeded) {
             java.util.Arrays.fill(out, NO_SEED);
-            return;
         }
-        Bands.run(pool, rows, Math.max(1, ROW_BAND_CELLS / cols), (r0, r1) -> {
-            int r = r0;
-            for (; r + 1 < r1; r += 2) {
-                manhattanRowPair(out, r * cols, (r + 1) * cols, cols, far);
-            }
-            if (r < r1) {
-                manhattanRow(out, r * cols, cols, far);
-            }
-        });
     }
 
     /**
-     * The L1 row pass of two rows at once. DESIGN NOTE: each sweep is a chain of dependent min-plus steps (about 3
-     * cycles each); two independent chains in one loop run in parallel on the core (from 40 ms for the
-     * row sweeps of a 4096^2 grid to 25 ms in a stand-alone measurement on the benchmark machine).
+     * The L1 row pass of four adjacent rows at once, from their vertical distances {@code vertical[0 .. 4 cols)}
+     * to {@code out} at {@code offset}. DESIGN NOTE: each sweep is a chain of dependent min-plus steps (about 3
+     * cycles each); independent chains in one loop run in parallel on the core. Two rows at once took the row
+     * sweeps of a 4096^2 grid from 40 ms to 25 ms (stand-alone); four rows, with the bottom-up column step done
+     * for the four rows just before, took {@code manhattan} from 4.1 ms to 3.1 ms at 1024^2 and from 116 ms to
+     * 95 ms at 4096^2 (fastest samples of one scratch JMH run on a loaded machine; the top-down column pass is
+     * part of both).
      */
-    private static void manhattanRowPair(int[] out, int a, int b, int cols, int far) {
-        int fa = far;
-        int fb = far;
+    private static void manhattanRows4(int[] vertical, int[] out, int offset, int cols, int far) {
+        int o0 = offset;
+        int o1 = o0 + cols;
+        int o2 = o1 + cols;
+        int o3 = o2 + cols;
+        int f0 = far;
+        int f1 = far;
+        int f2 = far;
+        int f3 = far;
         for (int c = 0; c < cols; c++) {
-            fa = Math.min(out[a + c], fa + 1);
-            fb = Math.min(out[b + c], fb + 1);
-            out[a + c] = fa;
-            out[b + c] = fb;
+            f0 = Math.min(vertical[c], f0 + 1);
+            f1 = Math.min(vertical[cols + c], f1 + 1);
+            f2 = Math.min(vertical[2 * cols + c], f2 + 1);
+            f3 = Math.min(vertical[3 * cols + c], f3 + 1);
+            out[o0 + c] = f0;
+            out[o1 + c] = f1;
+            out[o2 + c] = f2;
+            out[o3 + c] = f3;
         }
-        fa = far;
-        fb = far;
+        f0 = far;
+        f1 = far;
+        f2 = far;
+        f3 = far;
         for (int c = cols - 1; c >= 0; c--) {
-            fa = Math.min(out[a + c], fa + 1);
-            fb = Math.min(out[b + c], fb + 1);
-            out[a + c] = fa;
-            out[b + c] = fb;
+            f0 = Math.min(out[o0 + c], f0 + 1);
+            f1 = Math.min(out[o1 + c], f1 + 1);
+            f2 = Math.min(out[o2 + c], f2 + 1);
+            f3 = Math.min(out[o3 + c], f3 + 1);
+            out[o0 + c] = f0;
+            out[o1 + c] = f1;
+            out[o2 + c] = f2;
+            out[o3 + c] = f3;
         }
     }
 
     /** The L1 row pass of one row: {@code f(u) = min(g(u), f(u - 1) + 1)}, then right to left. */
-    private static void manhattanRow(int[] out, int offset, int cols, int far) {
+    private static void manhattanRow(int[] vertical, int from, int[] out, int offset, int cols, int far) {
         int f = far;
         for (int c = 0; c < cols; c++) {
-            f = Math.min(out[offset + c], f + 1);
+            f = Math.min(vertical[from + c], f + 1);
             out[offset + c] = f;
         }
         f = far;

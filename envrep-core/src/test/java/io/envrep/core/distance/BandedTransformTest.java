@@ -1,0 +1,141 @@
+package io.envrep.core.distance;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+
+import io.envrep.core.grid.CellState;
+import io.envrep.core.grid.GridGeometry;
+import io.envrep.core.grid.OccupancyGrid;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Random;
+import java.util.concurrent.ForkJoinPool;
+import org.junit.jupiter.api.AfterAll;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+
+/**
+ * The kernels' code paths that small oracle grids do not reach: the parallel column pass in bands of rows (at least
+ * 32 rows per band, so grids of 64 rows and more), whose bands learn the seeds above and below them from the other
+ * bands, and the Euclidean row pass by runs of equal column distance on grids with long runs.
+ */
+class BandedTransformTest {
+
+    private static ForkJoinPool pool;
+
+    @BeforeAll
+    static void startPool() {
+        pool = new ForkJoinPool(4);
+    }
+
+    @AfterAll
+    static void stopPool() {
+        pool.shutdown();
+    }
+
+    /** Grids of 64 to 130 rows: random at several densities, and seeds only in a few rows of one band. */
+    private static List<OccupancyGrid> tallGrids() {
+        Random random = new Random(20261214L);
+        List<OccupancyGrid> grids = new ArrayList<>();
+        int[][] shapes = {{64, 5}, {100, 37}, {130, 1}, {97, 29}};
+        for (int[] shape : shapes) {
+            for (double density : new double[] {0.002, 0.02, 0.3}) {
+                grids.add(RandomGrids.random(random, shape[0], shape[1], density, 0.01));
+            }
+        }
+        // seeds only near the top, only near the bottom, only in a middle band: columns without any seed, and
+        // bands that see seeds only through other bands
+        int[] seedRows = {0, 3, 127, 70};
+        for (int seedRow : seedRows) {
+            OccupancyGrid.Builder b = OccupancyGrid.builder(GridGeometry.of(128, 23, 0.05));
+            for (int c = 0; c < 23; c += 1 + random.nextInt(5)) {
+                b.set(seedRow, c, CellState.OCCUPIED);
+            }
+            grids.add(b.build());
+        }
+        // one obstacle cell: one seeded column, every row a single parabola
+        grids.add(OccupancyGrid.builder(GridGeometry.of(90, 31, 0.05)).set(45, 30, CellState.OCCUPIED).build());
+        grids.add(OccupancyGrid.filled(GridGeometry.of(70, 9, 0.05), CellState.FREE));
+        grids.add(OccupancyGrid.filled(GridGeometry.of(70, 9, 0.05), CellState.OCCUPIED));
+        return grids;
+    }
+
+    @Test
+    void transform_sequentialAndInBandsOfRows_equalsBruteForce() {
+        for (DistanceMetric metric : new DistanceMetric[] {DistanceMetric.EUCLIDEAN, DistanceMetric.MANHATTAN}) {
+            DistanceTransform.Options sequential = DistanceTransform.Options.of(metric);
+            DistanceTransform.Options banded = sequential.withParallelism(Parallelism.of(pool));
+            for (OccupancyGrid grid : tallGrids()) {
+                DistanceField a = DistanceTransform.of(sequential).apply(grid);
+                DistanceField b = DistanceTransform.of(banded).apply(grid);
+                GridGeometry g = grid.geometry();
+                for (int r = 0; r < g.rows(); r++) {
+                    for (int c = 0; c < g.cols(); c++) {
+                        long expected = DistanceTransformTest.bruteForceSquared(grid, metric, UnknownCells.OCCUPIED,
+                                r, c);
+                        String where = metric + " " + grid + " at (" + r + ", " + c + ")";
+                        assertEquals(expected, a.squaredDistanceCells(r, c), "sequential " + where);
+                        assertEquals(expected, b.squaredDistanceCells(r, c), "banded " + where);
+                    }
+                }
+            }
+        }
+    }
+
+    /**
+     * The row pass by runs against Meijster's scan over every column (still the kernel of the feature transform),
+     * on larger grids of rectangles (long runs, one-cell runs at their corners) and noise.
+     */
+    @Test
+    void euclidean_rowPassByRuns_equalsScanOverAllColumns() {
+        Random random = new Random(20261215L);
+        int[][] shapes = {{300, 400}, {257, 1}, {1, 333}, {128, 513}, {411, 97}};
+        for (int[] shape : shapes) {
+            for (int rectangles : new int[] {0, 1, 12, 80}) {
+                for (double noise : new double[] {0.0, 0.001, 0.05}) {
+                    OccupancyGrid grid = rectanglesAndNoise(random, shape[0], shape[1], rectangles, noise);
+                    DistanceTransform plain = DistanceTransform.of(DistanceTransform.Options.DEFAULT);
+                    DistanceTransform banded = DistanceTransform.of(
+                            DistanceTransform.Options.DEFAULT.withParallelism(Parallelism.of(pool)));
+                    DistanceField meijster = plain.applyWithFeatures(grid);
+                    DistanceField byRuns = plain.apply(grid);
+                    DistanceField byRunsBanded = banded.apply(grid);
+                    for (int r = 0; r < shape[0]; r++) {
+                        for (int c = 0; c < shape[1]; c++) {
+                            String where = shape[0] + " x " + shape[1] + ", " + rectangles + " rectangles, noise "
+                                    + noise + " at (" + r + ", " + c + ")";
+                            assertEquals(meijster.squaredDistanceCells(r, c), byRuns.squaredDistanceCells(r, c),
+                                    where);
+                            assertEquals(meijster.squaredDistanceCells(r, c),
+                                    byRunsBanded.squaredDistanceCells(r, c), "banded " + where);
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    private static OccupancyGrid rectanglesAndNoise(Random random, int rows, int cols, int rectangles,
+            double noise) {
+        OccupancyGrid.Builder b = OccupancyGrid.builder(GridGeometry.of(rows, cols, 0.05));
+        for (int i = 0; i < rectangles; i++) {
+            int r0 = random.nextInt(rows);
+            int c0 = random.nextInt(cols);
+            int r1 = Math.min(rows, r0 + 1 + random.nextInt(Math.max(1, rows / 4)));
+            int c1 = Math.min(cols, c0 + 1 + random.nextInt(Math.max(1, cols / 4)));
+            CellState state = random.nextInt(4) == 0 ? CellState.UNKNOWN : CellState.OCCUPIED;
+            for (int r = r0; r < r1; r++) {
+                for (int c = c0; c < c1; c++) {
+                    b.set(r, c, state);
+                }
+            }
+        }
+        for (int r = 0; r < rows; r++) {
+            for (int c = 0; c < cols; c++) {
+                if (random.nextDouble() < noise) {
+                    b.set(r, c, CellState.OCCUPIED);
+                }
+            }
+        }
+        return b.build();
+    }
+}
