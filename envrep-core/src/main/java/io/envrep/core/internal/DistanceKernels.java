@@ -77,9 +77,11 @@ public final class DistanceKernels {
      * separator {@code Sep(i, u) = (u^2 - i^2 + f(u) - f(i)) div (2 (u - i))}. O(rows * cols) time; scratch of a
      * few {@code cols}-sized int arrays per worker, allocated once and reused for every row.
      *
-     * <p>With a pool, the column pass runs in bands of columns and the row pass in bands of rows, one task per band.
-     * Every cell is computed by exactly one task with the same integer arithmetic, so the result is identical to
-     * the sequential one.
+     * <p>Without features the row pass works on runs of equal g and needs the lower envelope only at one cell per
+     * run boundary (see {@code euclideanRowByRuns}). With a pool, bands of rows run the column pass and the row
+     * pass (with features: the column pass in bands of columns, then the row pass in bands of rows). Every cell is
+     * computed by exactly one task with the same integer arithmetic, so the result is identical to the sequential
+     * one.
      *
      * @param codes    cell codes, row-major; not modified
      * @param rows     number of rows
@@ -408,8 +410,12 @@ public final class DistanceKernels {
      * it (equal step, lower height). So {@code d(u) = min(g(u)^2, E(u))} where E is the lower envelope of the
      * parabolas at one cell per boundary (the side with the smaller g): Meijster's scan over about 1.4-5.4 % of the
      * cells instead of all, then a branch-free fill {@code min(g(u)^2, (u - s)^2 + g(s)^2)} per envelope interval,
-     * with (u - s)^2 from a table. At 4096^2 the row pass went from about 170 ms to 35-45 ms, the whole transform
-     * from about 350 ms to 55-60 ms (fastest samples of scratch JMH runs on a loaded machine).
+     * with (u - s)^2 from a table. Scratch JMH on a loaded machine, office maps, sequential: the whole transform
+     * took 56-58 ms against 274 ms for the scan over every column at 4096^2, and 4.0-4.8 ms against 22 ms at
+     * 1024^2 (fastest samples of one run); the row pass alone 33-43 ms at 4096^2. Tried and dropped: a scan over
+     * every column with the separators compared as fractions (no division) still took 172 ms for the row pass
+     * alone at 4096^2 (average); finding the boundaries with {@code Arrays.mismatch} (vectorised) instead of the
+     * scalar loop was not faster (8.2-8.7 ms against 7.3-7.7 ms fastest samples at 1024^2, in alternation).
      *
      * @param g        vertical distances, row at {@code go}; not modified
      * @param out      receives the squared distances at {@code oo}
