@@ -67,11 +67,34 @@ public final class RayTracer {
             bresenham((int) Math.floor(x0), (int) Math.floor(y0), (int) Math.floor(x1), (int) Math.floor(y1),
                     visitor);
         } else {
-            exact(x0, y0, x1, y1, visitor);
+            exact(x0, y0, x1, y1, false, visitor);
         }
     }
 
-    private static void exact(double x0, double y0, double x1, double y1, CellVisitor visitor) {
+    /**
+     * Visits the cells of a segment in grid units treating cells as closed squares, for collision checks: where the
+     * segment crosses a grid corner it steps diagonally whatever its direction, so the two cells that only touch
+     * the corner are not visited, and every point of the segment lies in a visited closed cell. "At a corner"
+     * allows a relative 1e-9 of the segment's extent in cells: a cell centre that went through world coordinates
+     * is rarely exactly {@code c + 0.5} again, and without the allowance most diagonal steps between centres would
+     * visit a side cell; the segment may then clip a side cell by about 1e-9 of a cell.
+     *
+     * @param x0      start, columns
+     * @param y0      start, rows
+     * @param x1      end, columns
+     * @param y1      end, rows
+     * @param visitor receives the cells (possibly outside the grid: callers clip)
+     * @throws IllegalArgumentException if a coordinate is not finite
+     */
+    public static void traverseClosed(double x0, double y0, double x1, double y1, CellVisitor visitor) {
+        if (!Double.isFinite(x0) || !Double.isFinite(y0) || !Double.isFinite(x1) || !Double.isFinite(y1)) {
+            throw new IllegalArgumentException("segment coordinates must be finite, got (" + x0 + ", " + y0 + ") -> ("
+                    + x1 + ", " + y1 + ")");
+        }
+        exact(x0, y0, x1, y1, true, visitor);
+    }
+
+    private static void exact(double x0, double y0, double x1, double y1, boolean closed, CellVisitor visitor) {
         int cx = (int) Math.floor(x0);
         int cy = (int) Math.floor(y0);
         int ex = (int) Math.floor(x1);
@@ -91,11 +114,15 @@ public final class RayTracer {
         // gets an infinite distance, so the comparison below never picks it and needs no special case.
         double nx = cx == ex ? Double.POSITIVE_INFINITY : sx > 0 ? cx + 1 - x0 : x0 - cx;
         double ny = cy == ey ? Double.POSITIVE_INFINITY : sy > 0 ? cy + 1 - y0 : y0 - cy;
+        double corner = closed ? 1e-9 * (adx + ady) : 0;
         for (int i = 0; i < steps && (cx != ex || cy != ey); i++) {
             // compare the crossing times nx / adx and ny / ady without dividing (an infinite side never wins)
             double c = nx == Double.POSITIVE_INFINITY ? 1 : ny == Double.POSITIVE_INFINITY ? -1 : nx * ady - ny * adx;
-            boolean stepX = c < 0 || (c == 0 && (sx == sy || sx > 0));
-            boolean stepY = c > 0 || (c == 0 && (sx == sy || sy > 0));
+            if (closed && Math.abs(c) <= corner) {
+                c = 0; // both sides finite here: an infinite side gives c = +-1
+            }
+            boolean stepX = c < 0 || (c == 0 && (closed || sx == sy || sx > 0));
+            boolean stepY = c > 0 || (c == 0 && (closed || sx == sy || sy > 0));
             if (stepX) {
                 cx += sx;
                 nx = cx == ex ? Double.POSITIVE_INFINITY : nx + 1;

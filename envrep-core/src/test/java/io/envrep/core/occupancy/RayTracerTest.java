@@ -152,4 +152,52 @@ class RayTracerTest {
         assertEquals(Optional.of(new Cell(1, 6)), hit);
         assertTrue(RayTracer.firstHit(grid, new WorldPoint(0.1, 2.2), new WorldPoint(4.9, 2.2)).isEmpty());
     }
+
+    /**
+     * The closed-cell walk: every point of the segment lies in a visited closed cell, it visits only cells the
+     * exact (half-open) walk visits too, and at corners it steps diagonally, also for centres that went through
+     * world coordinates with an offset origin.
+     */
+    @Test
+    void traverseClosed_coversTheSegmentWithClosedCellsAndStepsDiagonallyAtCorners() {
+        Random random = new Random(8128);
+        for (int k = 0; k < 3000; k++) {
+            boolean dyadic = k % 2 == 0;
+            double x0 = dyadic ? random.nextInt(64) / 4.0 : random.nextDouble() * 16;
+            double y0 = dyadic ? random.nextInt(64) / 4.0 : random.nextDouble() * 16;
+            double x1 = dyadic ? random.nextInt(64) / 4.0 : random.nextDouble() * 16;
+            double y1 = dyadic ? random.nextInt(64) / 4.0 : random.nextDouble() * 16;
+            Set<Cell> closed = new HashSet<>();
+            RayTracer.traverseClosed(x0, y0, x1, y1, (r, c) -> closed.add(new Cell(r, c)));
+            Set<Cell> exact = new HashSet<>();
+            RayTracer.traverse(x0, y0, x1, y1, RayTracer.Traversal.EXACT, (r, c) -> exact.add(new Cell(r, c)));
+            assertTrue(exact.containsAll(closed), "closed visits a cell the exact walk does not");
+            for (int i = 0; i <= 200; i++) {
+                double t = i / 200.0;
+                double x = x0 + t * (x1 - x0);
+                double y = y0 + t * (y1 - y0);
+                boolean covered = false;
+                for (Cell c : closed) {
+                    covered |= x >= c.col() - 1e-9 && x <= c.col() + 1 + 1e-9 && y >= c.row() - 1e-9
+                            && y <= c.row() + 1 + 1e-9;
+                }
+                assertTrue(covered, "(" + x + ", " + y + ") of " + x0 + "," + y0 + " -> " + x1 + "," + y1);
+            }
+        }
+        GridGeometry geo = new GridGeometry(100, 100, 0.03, io.envrep.core.grid.Pose2D.ofPosition(-51.225, -21.125));
+        int sideCells = 0;
+        for (int r = 0; r < 99; r++) {
+            for (int c = 1; c < 99; c++) {
+                for (int dc : new int[] {-1, 1}) {
+                    double[] a = geo.worldToGrid(geo.cellCenter(r, c));
+                    double[] b = geo.worldToGrid(geo.cellCenter(r + 1, c + dc));
+                    List<Cell> visited = new ArrayList<>();
+                    RayTracer.traverseClosed(a[0] / 0.03, a[1] / 0.03, b[0] / 0.03, b[1] / 0.03,
+                            (row, col) -> visited.add(new Cell(row, col)));
+                    sideCells += visited.size() - 2;
+                }
+            }
+        }
+        assertEquals(0, sideCells, "diagonal steps between cell centres visit only the two cells");
+    }
 }

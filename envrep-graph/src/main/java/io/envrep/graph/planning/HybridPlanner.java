@@ -7,6 +7,7 @@ import io.envrep.core.grid.OccupancyGrid;
 import io.envrep.core.grid.WorldPoint;
 import io.envrep.core.inflation.CollisionRule;
 import io.envrep.core.inflation.DiscInflation;
+import io.envrep.core.occupancy.RayTracer;
 import io.envrep.core.sdf.SignedDistanceField;
 import io.envrep.graph.roadmap.VoronoiRoadmap;
 import io.envrep.graph.topology.Connection;
@@ -216,7 +217,8 @@ public final class HybridPlanner {
                 int segment = k;
                 double[] a = grid(xy[2 * k], xy[2 * k + 1]);
                 double[] b = grid(xy[2 * k + 2], xy[2 * k + 3]);
-                SegmentWalk.walk(a[0], a[1], b[0], b[1], cols, cell -> {
+                RayTracer.traverseClosed(a[0], a[1], b[0], b[1], (row, col) -> {
+                    int cell = row * cols + col;
                     if (tagFirst[cell] < 0 || tags.get(tagFirst[cell])[0] != edge) {
                         tags.add(new int[] {edge, segment, tagFirst[cell]});
                         tagFirst[cell] = tags.size() - 1;
@@ -836,7 +838,9 @@ public final class HybridPlanner {
         if (!inside(a) || !inside(b)) {
             return false;
         }
-        return SegmentWalk.walk(a[0], a[1], b[0], b[1], cols, cell -> free[cell] == 0);
+        boolean[] clear = {true};
+        RayTracer.traverseClosed(a[0], a[1], b[0], b[1], (row, col) -> clear[0] = free[row * cols + col] == 0);
+        return clear[0];
     }
 
     private boolean isFree(List<WorldPoint> polyline) {
@@ -854,8 +858,8 @@ public final class HybridPlanner {
         double[] a = grid(p[0], p[1]);
         double[] b = grid(q[0], q[1]);
         double[] least = {Double.POSITIVE_INFINITY};
-        SegmentWalk.walk(a[0], a[1], b[0], b[1], cols, cell -> {
-            least[0] = Math.min(least[0], sdf.signedDistanceMeters(cell / cols, cell % cols));
+        RayTracer.traverseClosed(a[0], a[1], b[0], b[1], (row, col) -> {
+            least[0] = Math.min(least[0], sdf.signedDistanceMeters(row, col));
             return true;
         });
         return least[0];
