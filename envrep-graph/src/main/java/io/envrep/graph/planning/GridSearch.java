@@ -52,10 +52,6 @@ final class GridSearch {
         return (cost[cell] & 0xFF) != BLOCKED;
     }
 
-    int cols() {
-        return cols;
-    }
-
     /** Cells settled by the last search. */
     int expanded() {
         return expanded;

@@ -449,7 +449,6 @@ public final class HybridPlanner {
      * connection's segment through that cell (checked free).
      */
     private static final class Entry {
-        final int cell;
         final double cost;
         final int edge;
         final int segment;
@@ -457,8 +456,7 @@ public final class HybridPlanner {
         final double qy;
         final double arc;
 
-        Entry(int cell, double cost, int edge, int segment, double qx, double qy, double arc) {
-            this.cell = cell;
+        Entry(double cost, int edge, int segment, double qx, double qy, double arc) {
             this.cost = cost;
             this.edge = edge;
             this.segment = segment;
@@ -503,7 +501,7 @@ public final class HybridPlanner {
         if (!segmentFree(c[0], c[1], qx, qy)) {
             return null; // the foot on the connection lies beyond a blocked cell: not a way on
         }
-        return new Entry(cell, costCells * res + Math.hypot(qx - c[0], qy - c[1]), e, k, qx, qy, arc);
+        return new Entry(costCells * res + Math.hypot(qx - c[0], qy - c[1]), e, k, qx, qy, arc);
     }
 
     private List<double[]> roadmapPath(Endpoint s, Endpoint t) {

@@ -164,11 +164,6 @@ final class Thinning {
         return mask(rows, cols, fg, p) != 0xFF;
     }
 
-    /** Whether a neighbourhood makes its centre simple, for 8-connected foreground and 4-connected background. */
-    static boolean isSimple(int mask) {
-        return SIMPLE[mask];
-    }
-
     private static boolean[] simpleTable() {
         boolean[] table = new boolean[256];
         for (int mask = 0; mask < 256; mask++) {
