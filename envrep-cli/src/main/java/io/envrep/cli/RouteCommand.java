@@ -41,7 +41,7 @@ import picocli.CommandLine.Spec;
                 + "features directed connections with startid, endid and an optional cost): the minimum-cost route "
                 + "between two place ids.",
             "On a map (.yaml, .npy, .csv, .json): a path for a disc robot of --radius between two world points, by "
-                + "grid A*, the roadmap, or the hybrid planner (default: roadmap route, grid joins, shortcuts). "
+                + "grid A*, the roadmap, or the hybrid planner (default: roadmap route, grid joins, shortcuts, pulled taut). "
                 + "--queries answers many x0,y0,x1,y1 lines, one JSON object per line.",
             "Exit code 1 when there is no route (nothing is written), 3 for bad data (unknown ids, points outside the "
                 + "map or in an obstacle with no free cell within --repair)."})
