@@ -246,8 +246,7 @@ def distance_lines(outdir):
 
     lines = ["## Distance fields", "",
              "Same .npy maps on both sides. envrep: JMH average time (± 99.9% error when JMH gives one); peers: median of "
-             f"{RUNS} runs after 1 warm-up. Ratio = envrep / peer: below 1 means envrep is faster. "
-             "inflateDisc is sequential in envrep whatever `threads` says.", ""]
+             f"{RUNS} runs after 1 warm-up. Ratio = envrep / peer: below 1 means envrep is faster.", ""]
     lines += ["| map | envrep method | envrep threads | envrep ms | peer | peer threads | peer ms | ratio |",
               "|---|---|---:|---:|---|---:|---:|---:|"]
     missing = []

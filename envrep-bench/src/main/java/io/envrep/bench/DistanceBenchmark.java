@@ -50,7 +50,7 @@ public class DistanceBenchmark {
     @Param({""})
     public String map;
 
-    /** Worker threads: 1 runs on the calling thread, more run the Euclidean kernels in bands on a pool. */
+    /** Worker threads: 1 runs on the calling thread, more run the EDT, L1 and disc kernels in bands on a pool. */
     @Param({"1", "2"})
     public int threads;
 
@@ -104,13 +104,15 @@ public class DistanceBenchmark {
     }
 
     /**
-     * Disc inflation for r = 0.30 m at 0.05 m (a 13-cell disc), by the windowed kernel, as {@code cv2.dilate}.
+     * Disc inflation for r = 0.30 m at 0.05 m (a 13-cell disc), by the bit-packed kernel, as {@code cv2.dilate},
+     * in bands of rows on the pool when {@code threads > 1}.
      *
      * @return the inflated grid
      */
     @Benchmark
     public OccupancyGrid inflateDisc() {
-        return DiscInflation.inflate(grid, DiscInflation.Options.ofRadius(0.30), UnknownCells.OCCUPIED);
+        return DiscInflation.inflate(grid, DiscInflation.Options.ofRadius(0.30), UnknownCells.OCCUPIED,
+                euclidean.parallelism());
     }
 
     /**

@@ -1,6 +1,7 @@
 package io.envrep.core.inflation;
 
 import io.envrep.core.distance.DistanceTransform;
+import io.envrep.core.distance.Parallelism;
 import io.envrep.core.distance.UnknownCells;
 import io.envrep.core.grid.CellState;
 import io.envrep.core.grid.GridGeometry;
@@ -100,9 +101,26 @@ public final class DiscInflation {
      * @return the inflated grid
      */
     public static OccupancyGrid inflate(OccupancyGrid grid, Options options, UnknownCells unknownCells) {
+        return inflate(grid, options, unknownCells, Parallelism.sequential());
+    }
+
+    /**
+     * Inflates a grid directly, like {@link #inflate(OccupancyGrid, Options, UnknownCells)}, with the kernel in
+     * bands of rows on a pool when {@code parallelism} gives one (the dilation kernel, or the EDT for large discs).
+     * The result is identical to the sequential one.
+     *
+     * @param grid         the grid; not modified
+     * @param options      radius, rule and margin
+     * @param unknownCells whether unknown cells are obstacles
+     * @param parallelism  where the kernel runs
+     * @return the inflated grid
+     */
+    public static OccupancyGrid inflate(OccupancyGrid grid, Options options, UnknownCells unknownCells,
+            Parallelism parallelism) {
         Objects.requireNonNull(grid, "grid");
         Objects.requireNonNull(options, "options");
         Objects.requireNonNull(unknownCells, "unknownCells");
+        Objects.requireNonNull(parallelism, "parallelism");
         double radiusCells = radiusCells(options.radiusMeters(), grid.geometry().resolution());
         if (options.conservative()) {
             radiusCells += Math.sqrt(0.5);
@@ -111,13 +129,13 @@ public final class DiscInflation {
         int[] halfWidths = DilationKernel.halfWidths(radiusCells * radiusCells, closed);
         if (!DilationKernel.suits(halfWidths)) {
             SignedDistanceField sdf = SignedDistanceField.compute(grid,
-                    DistanceTransform.Options.DEFAULT.withUnknownCells(unknownCells));
+                    DistanceTransform.Options.DEFAULT.withUnknownCells(unknownCells).withParallelism(parallelism));
             return inflate(grid, sdf, options);
         }
         GridGeometry g = grid.geometry();
         byte[] out = new byte[g.cellCount()];
         DilationKernel.dilate(grid.codesView(), g.rows(), g.cols(), unknownCells == UnknownCells.OCCUPIED, halfWidths,
-                out);
+                out, parallelism.pool().orElse(null));
         // the kernel writes only input codes and OCCUPIED: valid by construction
         return GridAccess.factory().grid(g, out);
     }

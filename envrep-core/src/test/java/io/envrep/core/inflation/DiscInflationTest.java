@@ -126,6 +126,33 @@ class DiscInflationTest {
     }
 
     @Test
+    void inflateDirect_onPool_isIdenticalToSequential() {
+        java.util.concurrent.ForkJoinPool pool = new java.util.concurrent.ForkJoinPool(3);
+        try {
+            io.envrep.core.distance.Parallelism where = io.envrep.core.distance.Parallelism.of(pool);
+            Random random = new Random(20261216L);
+            int[][] shapes = {{1, 70000}, {70000, 1}, {700, 300}, {300, 700}, {513, 1029}};
+            for (int[] shape : shapes) {
+                for (double density : new double[] {0.0, 0.002, 0.05, 1.0}) {
+                    OccupancyGrid grid = RandomGrids.random(random, shape[0], shape[1], density, 0.02);
+                    for (double radius : new double[] {0.0, 0.05, 0.30, 0.72, 4.0}) {
+                        for (CollisionRule rule : CollisionRule.values()) {
+                            DiscInflation.Options options = new DiscInflation.Options(radius, rule, false);
+                            for (UnknownCells unknown : UnknownCells.values()) {
+                                assertEquals(DiscInflation.inflate(grid, options, unknown),
+                                        DiscInflation.inflate(grid, options, unknown, where),
+                                        shape[0] + " x " + shape[1] + " r " + radius + " " + rule + " " + unknown);
+                            }
+                        }
+                    }
+                }
+            }
+        } finally {
+            pool.shutdown();
+        }
+    }
+
+    @Test
     void inflateDirect_hugeRadius_fallsBackToTheSdfAndAgrees() {
         OccupancyGrid grid = RandomGrids.random(new Random(5), 40, 600, 0.001, 0.0);
         DiscInflation.Options o = DiscInflation.Options.ofRadius(300 * RES);
