@@ -784,6 +784,21 @@ public final class DistanceKernels {
      * for the four rows just before, took {@code manhattan} from 4.1 ms to 3.1 ms at 1024^2 and from 116 ms to
      * 95 ms at 4096^2 (fastest samples of one scratch JMH run on a loaded machine; the top-down column pass is
      * part of both).
+     *
+     * <p>Tried and dropped (a stand-alone copy of the sequential kernel, idle machine, office maps, several timings
+     * each; all bit-identical): (1) the sweeps on 64-row blocks transposed in 16-column tiles, so that both sweeps
+     * are loops over contiguous memory that C2 vectorises: the scalar transposes cost more than the chains (sweeps
+     * alone 4.5-5.4 against 1.9-2.8 ms at 1024^2, 94-117 against 33-47 ms at 4096^2); (2) the row pass by runs of
+     * equal vertical distance, as the EDT's (sweeps over the run boundaries only, then a chain-free fill with an
+     * index table): 7.6-9.0 against 3.6-6.5 ms at 1024^2, 113-128 against 89-105 ms at 4096^2 (the runs are short
+     * and the branchy scan costs more than the chains); (3) the column pass in strips of 64K cells with per-strip
+     * seed summaries, so that {@code out} is written once: 8.4-8.7 against 6.7-10.1 ms at 1024^2, 129-146 against
+     * 85-107 ms at 4096^2; (4) rows first (the 1-D distance in each row from the codes, then column sweeps, which
+     * vectorise): 5.5-8.2 against 6.1-8.4 ms at 1024^2, 124-133 against 92-107 ms at 4096^2; (5) branch-free min
+     * by sign masks in the sweeps: 10-45 % slower; eight rows at once: about 50 % slower; (6) the forward sweep
+     * into a 4-row scratch so that the backward sweep writes {@code out} once: about 10 % faster in the copy, but
+     * JMH {@code brushfireL1} (1 thread, 3 + 5 iterations, back to back) gave 5.68 against 3.82 ms at 1024^2 and
+     * 82.5 against 89.7 ms at 4096^2, no clear gain.
      */
     private static void manhattanRows4(int[] vertical, int[] out, int offset, int cols, int far) {
         int o0 = offset;
