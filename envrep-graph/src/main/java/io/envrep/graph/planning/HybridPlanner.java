@@ -1,5 +1,7 @@
 package io.envrep.graph.planning;
 
+import io.envrep.core.distance.DistanceField;
+import io.envrep.core.distance.DistanceTransform;
 import io.envrep.core.distance.UnknownCells;
 import io.envrep.core.grid.CellState;
 import io.envrep.core.grid.GridGeometry;
@@ -8,7 +10,6 @@ import io.envrep.core.grid.WorldPoint;
 import io.envrep.core.inflation.CollisionRule;
 import io.envrep.core.inflation.DiscInflation;
 import io.envrep.core.occupancy.RayTracer;
-import io.envrep.core.sdf.SignedDistanceField;
 import io.envrep.graph.roadmap.VoronoiRoadmap;
 import io.envrep.graph.topology.Connection;
 import io.envrep.graph.topology.Place;
@@ -101,7 +102,11 @@ public final class HybridPlanner {
     private final int cols;
     private final double res;
     private final byte[] free;
-    private final SignedDistanceField sdf;
+    /**
+     * Distances to the obstacle cells (unknown as obstacles) for the clearance: every cell a result passes is free,
+     * where the signed distance (CENTER convention) is this distance, so one EDT serves instead of an SDF's two.
+     */
+    private final DistanceField distances;
     private final Options options;
     private final GridSearch search;
     /** A flood from every roadmap cell: each free cell's shortest grid path to the roadmap. Read-only. */
@@ -138,7 +143,7 @@ public final class HybridPlanner {
         for (int i = 0; i < n; i++) {
             free[i] = codes[i] == freeCode ? 0 : (byte) GridSearch.BLOCKED;
         }
-        this.sdf = SignedDistanceField.compute(grid);
+        this.distances = DistanceTransform.compute(grid);
         this.search = new GridSearch(geo.rows(), cols, free, 0);
         this.toRoadmap = new GridSearch(geo.rows(), cols, free, 0);
         Graph<Place, Connection> g = roadmap.graph();
@@ -857,7 +862,7 @@ public final class HybridPlanner {
         double[] b = grid(q[0], q[1]);
         double[] least = {Double.POSITIVE_INFINITY};
         RayTracer.traverseClosed(a[0], a[1], b[0], b[1], (row, col) -> {
-            least[0] = Math.min(least[0], sdf.signedDistanceMeters(row, col));
+            least[0] = Math.min(least[0], distances.distanceMeters(row, col));
             return true;
         });
         return least[0];
@@ -865,7 +870,7 @@ public final class HybridPlanner {
 
     private double pointClearance(double[] p) {
         double[] a = grid(p[0], p[1]);
-        return sdf.signedDistanceMeters((int) Math.floor(a[1]), (int) Math.floor(a[0]));
+        return distances.distanceMeters((int) Math.floor(a[1]), (int) Math.floor(a[0]));
     }
 
     /** World point to grid units (columns, rows). */
