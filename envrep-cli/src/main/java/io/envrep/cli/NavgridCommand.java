@@ -134,17 +134,9 @@ final class NavgridCommand implements Callable<Integer> {
     }
 
     private double[] parseField() {
-        String[] parts = field.split(",", -1);
-        try {
-            if (parts.length == 2) {
-                double x = Double.parseDouble(parts[0].trim());
-                double y = Double.parseDouble(parts[1].trim());
-                if (x > 0 && y > 0 && Double.isFinite(x) && Double.isFinite(y)) {
-                    return new double[] {x, y};
-                }
-            }
-        } catch (NumberFormatException e) {
-            // reported below
+        double[] v = CommaNumbers.parse(field, 2);
+        if (v != null && v[0] > 0 && v[1] > 0) {
+            return v;
         }
         throw new ParameterException(spec.commandLine(), "--field: expected X,Y in metres, both > 0, got '" + field
                 + "'");

@@ -111,19 +111,8 @@ final class RasterizeCommand implements Callable<Integer> {
     }
 
     private double[] parseBounds(String text) {
-        String[] p = text.split(",", -1);
-        double[] v = new double[4];
-        try {
-            if (p.length != 4) {
-                throw new NumberFormatException();
-            }
-            for (int i = 0; i < 4; i++) {
-                v[i] = Double.parseDouble(p[i].trim());
-                if (!Double.isFinite(v[i])) {
-                    throw new NumberFormatException();
-                }
-            }
-        } catch (NumberFormatException e) {
+        double[] v = CommaNumbers.parse(text, 4);
+        if (v == null) {
             throw new ParameterException(spec.commandLine(), "--bounds: expected minx,miny,maxx,maxy as four finite "
                     + "numbers, got '" + text + "'");
         }

@@ -278,7 +278,7 @@ final class RouteCommand implements Callable<Integer> {
             if (line.isEmpty() || line.startsWith("#")) {
                 continue;
             }
-            double[] v = numbers(line, 4);
+            double[] v = CommaNumbers.parse(line, 4);
             if (v == null) {
                 throw new CliException(CliException.DATA, file + ": line " + (i + 1) + ": expected x0,y0,x1,y1 as "
                         + "four finite numbers, got '" + line + "'");
@@ -292,7 +292,7 @@ final class RouteCommand implements Callable<Integer> {
     }
 
     private double[] parsePoint(String text, String option) {
-        double[] v = numbers(text, 2);
+        double[] v = CommaNumbers.parse(text, 2);
         if (v == null) {
             throw new ParameterException(spec.commandLine(), option + ": expected x,y in metres, got '" + text + "'");
         }
@@ -306,24 +306,5 @@ final class RouteCommand implements Callable<Integer> {
             throw new ParameterException(spec.commandLine(), option + ": expected an integer place id on a graph, "
                     + "got '" + text + "'");
         }
-    }
-
-    private static double[] numbers(String text, int count) {
-        String[] parts = text.split(",", -1);
-        if (parts.length != count) {
-            return null;
-        }
-        double[] v = new double[count];
-        for (int i = 0; i < count; i++) {
-            try {
-                v[i] = Double.parseDouble(parts[i].trim());
-            } catch (NumberFormatException e) {
-                return null;
-            }
-            if (!Double.isFinite(v[i])) {
-                return null;
-            }
-        }
-        return v;
     }
 }
