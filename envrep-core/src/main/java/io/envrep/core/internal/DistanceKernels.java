@@ -745,11 +745,22 @@ public final class DistanceKernels {
     }
 
     /**
-     * Exact Manhattan (L1, 4-neighbour brushfire) distance in cells, separably: the column pass gives the vertical
-     * distance g, and the L1 distance {@code min_s |u - s| + g(s)} of each row is two sweeps
-     * {@code f(u) = min(g(u), f(u - 1) + 1)} then right to left. O(rows * cols), branch-free inner loops; equal to
-     * a breadth-first brushfire from all seeds at once. Bands of rows run on the pool when one is given, with the
-     * same result.
+     * Exact Manhattan (L1, 4-neighbour brushfire) distance in cells, by the two-pass raster scan of Rosenfeld and
+     * Pfaltz (1966): top-down and left to right {@code d = min(start, min(up, left) + 1)}, then bottom-up and right
+     * to left {@code d = min(d, min(down, right) + 1)}. Exact for L1 and equal to a breadth-first brushfire from
+     * all seeds at once; O(rows * cols), two passes over the output. With a pool, bands of rows run on it: each band
+     * gets, as a virtual row above and below it, the exact L1 distance to the seeds outside it (from the first and
+     * the last seed of every column in the other bands), so every cell gets the same integer as sequentially.
+     *
+     * <p>DESIGN NOTE: each pass is a chain of dependent min-plus steps along a row (about 3 cycles each). The
+     * passes run four rows at once, each row one column behind the row before it, so that the four chains are
+     * independent and run side by side on the core (row i + 1 at column t - 1 needs only row i's value at column
+     * t - 1, computed in the step before). It replaced a separable kernel (column pass, then two sweeps per row,
+     * four rows interleaved): in a stand-alone timing on the office maps, medians of 60 and 15 repetitions, the
+     * raster took 2.3-3.8 ms against 4.0-6.8 ms at 1024^2 and 52-65 ms against 88-110 ms at 4096^2, in
+     * alternation. Before that, seven row-pass ideas for the separable kernel were measured and dropped (transposed
+     * cache-blocked sweeps, runs of equal vertical distance, column strips with seed summaries, rows first, sign-mask
+     * minimum, eight rows at once, a scratch forward sweep).
      *
      * @param codes cell codes, row-major; not modified
      * @param rows  number of rows
@@ -759,49 +770,139 @@ public final class DistanceKernels {
      * @param pool  the pool to run bands in, or null to run sequentially
      */
     public static void manhattan(byte[] codes, int rows, int cols, boolean[] seed, int[] out, ForkJoinPool pool) {
-        // a column without a seed must not look near: "far" exceeds every real L1 distance
+        // "far" exceeds every real L1 distance (at most rows + cols - 2) and far + 1 cannot overflow
         final int far = rows + cols;
-        boolean seeded = columnsThenRows(codes, rows, cols, seed, out, far, pool,
-                unseeded -> (vertical, top, count) -> {
-                    if (count == 4) {
-                        manhattanRows4(vertical, out, top * cols, cols, far);
-                    } else {
-                        for (int i = 0; i < count; i++) {
-                            manhattanRow(vertical, i * cols, out, (top + i) * cols, cols, far);
-                        }
-                    }
-                });
-        if (!seeded) {
+        int[] start = startValues(seed, far);
+        int[] farRow = new int[cols];
+        java.util.Arrays.fill(farRow, far);
+        int bands = pool == null ? 1 : Math.min(4 * pool.getParallelism(), rows / MIN_BAND_ROWS);
+        if (bands <= 1) {
+            manhattanBand(codes, cols, start, out, 0, rows, farRow, farRow, far);
+        } else {
+            int[] tops = new int[bands + 1];
+            for (int b = 0; b <= bands; b++) {
+                tops[b] = (int) ((long) rows * b / bands);
+            }
+            // per band and column, the first and the last seed row in the band (MAX_VALUE and -1 for none)
+            int[][] first = new int[bands][cols];
+            int[][] last = new int[bands][cols];
+            Bands.run(pool, bands, 1, (b0, b1) -> {
+                for (int b = b0; b < b1; b++) {
+                    seedRows(codes, cols, start, tops[b], tops[b + 1], first[b], last[b]);
+                }
+            });
+            int[][] above = new int[bands][];
+            int[][] below = new int[bands][];
+            above[0] = farRow;
+            below[bands - 1] = farRow;
+            int[] lastAbove = new int[cols];
+            java.util.Arrays.fill(lastAbove, -1);
+            for (int b = 1; b < bands; b++) {
+                int edge = tops[b] - 1;
+                above[b] = new int[cols];
+                for (int c = 0; c < cols; c++) {
+                    lastAbove[c] = Math.max(lastAbove[c], last[b - 1][c]);
+                    above[b][c] = lastAbove[c] < 0 ? far : edge - lastAbove[c];
+                }
+                manhattanRow(above[b], cols, far);
+            }
+            int[] firstBelow = new int[cols];
+            java.util.Arrays.fill(firstBelow, Integer.MAX_VALUE);
+            for (int b = bands - 2; b >= 0; b--) {
+                int edge = tops[b + 1];
+                below[b] = new int[cols];
+                for (int c = 0; c < cols; c++) {
+                    firstBelow[c] = Math.min(firstBelow[c], first[b + 1][c]);
+                    below[b][c] = firstBelow[c] == Integer.MAX_VALUE ? far : firstBelow[c] - edge;
+                }
+                manhattanRow(below[b], cols, far);
+            }
+            Bands.run(pool, bands, 1, (b0, b1) -> {
+                for (int b = b0; b < b1; b++) {
+                    manhattanBand(codes, cols, start, out, tops[b], tops[b + 1], above[b], below[b], far);
+                }
+            });
+        }
+        // with a seed anywhere every distance is below far
+        if (out[0] >= far) {
             java.util.Arrays.fill(out, NO_SEED);
         }
     }
 
     /**
-     * The L1 row pass of four adjacent rows at once, from their vertical distances {@code vertical[0 .. 4 cols)}
-     * to {@code out} at {@code offset}. DESIGN NOTE: each sweep is a chain of dependent min-plus steps (about 3
-     * cycles each); independent chains in one loop run in parallel on the core. Two rows at once took the row
-     * sweeps of a 4096^2 grid from 40 ms to 25 ms (stand-alone); four rows, with the bottom-up column step done
-     * for the four rows just before, took {@code manhattan} from 4.1 ms to 3.1 ms at 1024^2 and from 116 ms to
-     * 95 ms at 4096^2 (fastest samples of one scratch JMH run on a loaded machine; the top-down column pass is
-     * part of both).
-     *
-     * <p>Tried and dropped (a stand-alone copy of the sequential kernel, idle machine, office maps, several timings
-     * each; all bit-identical): (1) the sweeps on 64-row blocks transposed in 16-column tiles, so that both sweeps
-     * are loops over contiguous memory that C2 vectorises: the scalar transposes cost more than the chains (sweeps
-     * alone 4.5-5.4 against 1.9-2.8 ms at 1024^2, 94-117 against 33-47 ms at 4096^2); (2) the row pass by runs of
-     * equal vertical distance, as the EDT's (sweeps over the run boundaries only, then a chain-free fill with an
-     * index table): 7.6-9.0 against 3.6-6.5 ms at 1024^2, 113-128 against 89-105 ms at 4096^2 (the runs are short
-     * and the branchy scan costs more than the chains); (3) the column pass in strips of 64K cells with per-strip
-     * seed summaries, so that {@code out} is written once: 8.4-8.7 against 6.7-10.1 ms at 1024^2, 129-146 against
-     * 85-107 ms at 4096^2; (4) rows first (the 1-D distance in each row from the codes, then column sweeps, which
-     * vectorise): 5.5-8.2 against 6.1-8.4 ms at 1024^2, 124-133 against 92-107 ms at 4096^2; (5) branch-free min
-     * by sign masks in the sweeps: 10-45 % slower; eight rows at once: about 50 % slower; (6) the forward sweep
-     * into a 4-row scratch so that the backward sweep writes {@code out} once: about 10 % faster in the copy, but
-     * JMH {@code brushfireL1} (1 thread, 3 + 5 iterations, back to back) gave 5.68 against 3.82 ms at 1024^2 and
-     * 82.5 against 89.7 ms at 4096^2, no clear gain.
+     * The first and the last seed row of every column in rows {@code [r0, r1)}: {@code first[c]} (MAX_VALUE if
+     * none) and {@code last[c]} (-1 if none); {@code start[code]} is 0 for a seed.
      */
-    private static void manhattanRows4(int[] vertical, int[] out, int offset, int cols, int far) {
-        int o0 = offset;
+    private static void seedRows(byte[] codes, int cols, int[] start, int r0, int r1, int[] first, int[] last) {
+        java.util.Arrays.fill(first, Integer.MAX_VALUE);
+        java.util.Arrays.fill(last, -1);
+        for (int r = r0; r < r1; r++) {
+            int offset = r * cols;
+            for (int c = 0; c < cols; c++) {
+                // r for a seed, -1 otherwise (start is 0 or far > 0)
+                int x = r | -Integer.signum(start[codes[offset + c] & 0xFF]);
+                last[c] = Math.max(last[c], x);
+                first[c] = Math.min(first[c], x & Integer.MAX_VALUE);
+            }
+        }
+    }
+
+    /** The L1 distance along one row from per-cell heights: {@code min_s |u - s| + h(s)}, in place. */
+    private static void manhattanRow(int[] h, int cols, int far) {
+        int f = far;
+        for (int c = 0; c < cols; c++) {
+            f = Math.min(h[c], f + 1);
+            h[c] = f;
+        }
+        f = far;
+        for (int c = cols - 1; c >= 0; c--) {
+            f = Math.min(h[c], f + 1);
+            h[c] = f;
+        }
+    }
+
+    /**
+     * Both raster passes over rows {@code [r0, r1)}, with {@code up} the distances of the row above (exact, or far
+     * where unknown) and {@code down} those of the row below.
+     */
+    private static void manhattanBand(byte[] codes, int cols, int[] start, int[] out, int r0, int r1, int[] up,
+            int[] down, int far) {
+        int r = r0;
+        for (; r + 4 <= r1; r += 4) {
+            forward4(codes, start, out, r * cols, cols, r == r0 ? up : out, r == r0 ? 0 : (r - 1) * cols, far);
+        }
+        for (; r < r1; r++) {
+            int[] above = r == r0 ? up : out;
+            int ao = r == r0 ? 0 : (r - 1) * cols;
+            int offset = r * cols;
+            int f = far;
+            for (int c = 0; c < cols; c++) {
+                f = Math.min(start[codes[offset + c] & 0xFF], Math.min(above[ao + c], f) + 1);
+                out[offset + c] = f;
+            }
+        }
+        r = r1 - 1;
+        for (; r - 4 >= r0 - 1; r -= 4) {
+            backward4(out, r * cols, cols, r == r1 - 1 ? down : out, r == r1 - 1 ? 0 : (r + 1) * cols, far);
+        }
+        for (; r >= r0; r--) {
+            int[] under = r == r1 - 1 ? down : out;
+            int uo = r == r1 - 1 ? 0 : (r + 1) * cols;
+            int offset = r * cols;
+            int f = far;
+            for (int c = cols - 1; c >= 0; c--) {
+                f = Math.min(out[offset + c], Math.min(under[uo + c], f) + 1);
+                out[offset + c] = f;
+            }
+        }
+    }
+
+    /**
+     * The top-down pass of four rows from {@code o0}: step t does column t of the first row, t - 1 of the second,
+     * t - 2 and t - 3 of the others; {@code up[uo ..]} is the row above.
+     */
+    private static void forward4(byte[] codes, int[] start, int[] out, int o0, int cols, int[] up, int uo,
+            int far) {
         int o1 = o0 + cols;
         int o2 = o1 + cols;
         int o3 = o2 + cols;
@@ -809,43 +910,109 @@ public final class DistanceKernels {
         int f1 = far;
         int f2 = far;
         int f3 = far;
-        for (int c = 0; c < cols; c++) {
-            f0 = Math.min(vertical[c], f0 + 1);
-            f1 = Math.min(vertical[cols + c], f1 + 1);
-            f2 = Math.min(vertical[2 * cols + c], f2 + 1);
-            f3 = Math.min(vertical[3 * cols + c], f3 + 1);
-            out[o0 + c] = f0;
-            out[o1 + c] = f1;
-            out[o2 + c] = f2;
-            out[o3 + c] = f3;
-        }
-        f0 = far;
-        f1 = far;
-        f2 = far;
-        f3 = far;
-        for (int c = cols - 1; c >= 0; c--) {
-            f0 = Math.min(out[o0 + c], f0 + 1);
-            f1 = Math.min(out[o1 + c], f1 + 1);
-            f2 = Math.min(out[o2 + c], f2 + 1);
-            f3 = Math.min(out[o3 + c], f3 + 1);
-            out[o0 + c] = f0;
-            out[o1 + c] = f1;
-            out[o2 + c] = f2;
-            out[o3 + c] = f3;
+        int main = Math.max(3, cols);
+        for (int t = 0; t < cols + 3; t++) {
+            if (t == 3) {
+                // every row has a column at this step until t == cols
+                for (; t < main; t++) {
+                    int n0 = Math.min(start[codes[o0 + t] & 0xFF], Math.min(up[uo + t], f0) + 1);
+                    int n1 = Math.min(start[codes[o1 + t - 1] & 0xFF], Math.min(f0, f1) + 1);
+                    int n2 = Math.min(start[codes[o2 + t - 2] & 0xFF], Math.min(f1, f2) + 1);
+                    int n3 = Math.min(start[codes[o3 + t - 3] & 0xFF], Math.min(f2, f3) + 1);
+                    out[o0 + t] = n0;
+                    out[o1 + t - 1] = n1;
+                    out[o2 + t - 2] = n2;
+                    out[o3 + t - 3] = n3;
+                    f0 = n0;
+                    f1 = n1;
+                    f2 = n2;
+                    f3 = n3;
+                }
+            }
+            int n0 = f0;
+            int n1 = f1;
+            int n2 = f2;
+            int n3 = f3;
+            if (t < cols) {
+                n0 = Math.min(start[codes[o0 + t] & 0xFF], Math.min(up[uo + t], f0) + 1);
+                out[o0 + t] = n0;
+            }
+            if (t >= 1 && t - 1 < cols) {
+                n1 = Math.min(start[codes[o1 + t - 1] & 0xFF], Math.min(f0, f1) + 1);
+                out[o1 + t - 1] = n1;
+            }
+            if (t >= 2 && t - 2 < cols) {
+                n2 = Math.min(start[codes[o2 + t - 2] & 0xFF], Math.min(f1, f2) + 1);
+                out[o2 + t - 2] = n2;
+            }
+            if (t >= 3 && t - 3 < cols) {
+                n3 = Math.min(start[codes[o3 + t - 3] & 0xFF], Math.min(f2, f3) + 1);
+                out[o3 + t - 3] = n3;
+            }
+            f0 = n0;
+            f1 = n1;
+            f2 = n2;
+            f3 = n3;
         }
     }
 
-    /** The L1 row pass of one row: {@code f(u) = min(g(u), f(u - 1) + 1)}, then right to left. */
-    private static void manhattanRow(int[] vertical, int from, int[] out, int offset, int cols, int far) {
-        int f = far;
-        for (int c = 0; c < cols; c++) {
-            f = Math.min(vertical[from + c], f + 1);
-            out[offset + c] = f;
-        }
-        f = far;
-        for (int c = cols - 1; c >= 0; c--) {
-            f = Math.min(out[offset + c], f + 1);
-            out[offset + c] = f;
+    /**
+     * The bottom-up pass of four rows from {@code o0} upwards, as {@link #forward4} from the right: step t does
+     * column {@code cols - 1 - t} of the first row; {@code down[do0 ..]} is the row below.
+     */
+    private static void backward4(int[] out, int o0, int cols, int[] down, int do0, int far) {
+        int o1 = o0 - cols;
+        int o2 = o1 - cols;
+        int o3 = o2 - cols;
+        int f0 = far;
+        int f1 = far;
+        int f2 = far;
+        int f3 = far;
+        int last = cols - 1;
+        int main = Math.max(3, cols);
+        for (int t = 0; t < cols + 3; t++) {
+            if (t == 3) {
+                for (; t < main; t++) {
+                    int c = last - t;
+                    int n0 = Math.min(out[o0 + c], Math.min(down[do0 + c], f0) + 1);
+                    int n1 = Math.min(out[o1 + c + 1], Math.min(f0, f1) + 1);
+                    int n2 = Math.min(out[o2 + c + 2], Math.min(f1, f2) + 1);
+                    int n3 = Math.min(out[o3 + c + 3], Math.min(f2, f3) + 1);
+                    out[o0 + c] = n0;
+                    out[o1 + c + 1] = n1;
+                    out[o2 + c + 2] = n2;
+                    out[o3 + c + 3] = n3;
+                    f0 = n0;
+                    f1 = n1;
+                    f2 = n2;
+                    f3 = n3;
+                }
+            }
+            int n0 = f0;
+            int n1 = f1;
+            int n2 = f2;
+            int n3 = f3;
+            int c = last - t;
+            if (t < cols) {
+                n0 = Math.min(out[o0 + c], Math.min(down[do0 + c], f0) + 1);
+                out[o0 + c] = n0;
+            }
+            if (t >= 1 && t - 1 < cols) {
+                n1 = Math.min(out[o1 + c + 1], Math.min(f0, f1) + 1);
+                out[o1 + c + 1] = n1;
+            }
+            if (t >= 2 && t - 2 < cols) {
+                n2 = Math.min(out[o2 + c + 2], Math.min(f1, f2) + 1);
+                out[o2 + c + 2] = n2;
+            }
+            if (t >= 3 && t - 3 < cols) {
+                n3 = Math.min(out[o3 + c + 3], Math.min(f2, f3) + 1);
+                out[o3 + c + 3] = n3;
+            }
+            f0 = n0;
+            f1 = n1;
+            f2 = n2;
+            f3 = n3;
         }
     }
 
