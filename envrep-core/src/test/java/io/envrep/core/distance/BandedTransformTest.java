@@ -62,19 +62,20 @@ class BandedTransformTest {
     @Test
     void transform_sequentialAndInBandsOfRows_equalsBruteForce() {
         for (DistanceMetric metric : new DistanceMetric[] {DistanceMetric.EUCLIDEAN, DistanceMetric.MANHATTAN}) {
-            DistanceTransform.Options sequential = DistanceTransform.Options.of(metric);
-            DistanceTransform.Options banded = sequential.withParallelism(Parallelism.of(pool));
-            for (OccupancyGrid grid : tallGrids()) {
-                DistanceField a = DistanceTransform.of(sequential).apply(grid);
-                DistanceField b = DistanceTransform.of(banded).apply(grid);
-                GridGeometry g = grid.geometry();
-                for (int r = 0; r < g.rows(); r++) {
-                    for (int c = 0; c < g.cols(); c++) {
-                        long expected = DistanceTransformTest.bruteForceSquared(grid, metric, UnknownCells.OCCUPIED,
-                                r, c);
-                        String where = metric + " " + grid + " at (" + r + ", " + c + ")";
-                        assertEquals(expected, a.squaredDistanceCells(r, c), "sequential " + where);
-                        assertEquals(expected, b.squaredDistanceCells(r, c), "banded " + where);
+            for (UnknownCells unknown : UnknownCells.values()) {
+                DistanceTransform.Options sequential = DistanceTransform.Options.of(metric).withUnknownCells(unknown);
+                DistanceTransform.Options banded = sequential.withParallelism(Parallelism.of(pool));
+                for (OccupancyGrid grid : tallGrids()) {
+                    DistanceField a = DistanceTransform.of(sequential).apply(grid);
+                    DistanceField b = DistanceTransform.of(banded).apply(grid);
+                    GridGeometry g = grid.geometry();
+                    for (int r = 0; r < g.rows(); r++) {
+                        for (int c = 0; c < g.cols(); c++) {
+                            long expected = DistanceTransformTest.bruteForceSquared(grid, metric, unknown, r, c);
+                            String where = metric + " " + unknown + " " + grid + " at (" + r + ", " + c + ")";
+                            assertEquals(expected, a.squaredDistanceCells(r, c), "sequential " + where);
+                            assertEquals(expected, b.squaredDistanceCells(r, c), "banded " + where);
+                        }
                     }
                 }
             }
