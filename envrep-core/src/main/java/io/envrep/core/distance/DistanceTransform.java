@@ -14,8 +14,8 @@ import java.util.Objects;
  * the obstacles as the zero ("background") cells: {@code distance_transform_edt(grid != OCCUPIED)}.
  *
  * <p>Algorithms: {@link DistanceMetric#EUCLIDEAN} is the exact separable transform of Meijster, Roerdink and
- * Hesselink (2000) on integer squared distances; Manhattan is separable too (a column pass, then two sweeps per
- * row); chessboard uses a two-pass raster scan. All are exact and O(rows * cols) time; the field takes 4 bytes per
+ * Hesselink (2000) on integer squared distances; Manhattan (4-neighbour) and chessboard (8-neighbour) use two-pass
+ * raster scans (Rosenfeld and Pfaltz 1966). All are exact and O(rows * cols) time; the field takes 4 bytes per
  * cell. Euclidean and Manhattan run in bands on a pool when {@link Options#parallelism()} gives one, with results
  * identical to the sequential ones.
  *
