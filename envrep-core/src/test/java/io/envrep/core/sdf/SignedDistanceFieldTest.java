@@ -81,6 +81,27 @@ class SignedDistanceFieldTest {
         assertEquals(Double.NEGATIVE_INFINITY, occ.signedDistanceMeters(0, 0));
         assertEquals(Long.MAX_VALUE, free.signedSquaredDistanceCells(1, 1));
         assertEquals(Long.MIN_VALUE, occ.signedSquaredDistanceCells(1, 1));
+        // the same for the other metrics and the border convention, and unknown cells counted either way
+        for (UnknownCells unknown : UnknownCells.values()) {
+            OccupancyGrid unknownOnly = OccupancyGrid.filled(g, CellState.UNKNOWN);
+            double expected = unknown == UnknownCells.OCCUPIED ? Double.NEGATIVE_INFINITY : Double.POSITIVE_INFINITY;
+            for (DistanceMetric metric : DistanceMetric.values()) {
+                DistanceTransform.Options options = DistanceTransform.Options.of(metric).withUnknownCells(unknown);
+                assertEquals(Double.POSITIVE_INFINITY, SignedDistanceField.compute(OccupancyGrid.filled(g,
+                        CellState.FREE), options).signedDistanceMeters(1, 2), metric + " all free");
+                assertEquals(Double.NEGATIVE_INFINITY, SignedDistanceField.compute(OccupancyGrid.filled(g,
+                        CellState.OCCUPIED), options).signedDistanceMeters(1, 2), metric + " all occupied");
+                assertEquals(expected, SignedDistanceField.compute(unknownOnly, options).signedDistanceMeters(2, 0),
+                        metric + " all unknown, " + unknown);
+            }
+            DistanceTransform.Options euclidean = DistanceTransform.Options.DEFAULT.withUnknownCells(unknown);
+            assertEquals(Double.POSITIVE_INFINITY, SignedDistanceField.compute(OccupancyGrid.filled(g,
+                    CellState.FREE), euclidean, SdfConvention.BOUNDARY).signedDistanceMeters(0, 3));
+            assertEquals(Double.NEGATIVE_INFINITY, SignedDistanceField.compute(OccupancyGrid.filled(g,
+                    CellState.OCCUPIED), euclidean, SdfConvention.BOUNDARY).signedDistanceMeters(0, 3));
+            assertEquals(expected, SignedDistanceField.compute(unknownOnly, euclidean, SdfConvention.BOUNDARY)
+                    .signedDistanceMeters(2, 1));
+        }
     }
 
     @Test
