@@ -23,6 +23,9 @@ public final class LogOddsGrid {
     /** Cells added on each side when a growing grid must grow. */
     private static final int GROWTH_MARGIN = 64;
 
+    /** Grid coordinates (cells) up to which the near window's bound holds; beyond, the window is every cell. */
+    static final double MAX_EXTENT = 0x1p30;
+
     private final SensorModel model;
     private final boolean growable;
     private final float hit;
@@ -31,18 +34,29 @@ public final class LogOddsGrid {
     private final float max;
     private GridGeometry geometry;
     private float[] logOdds;
-    // per-scan stamps: marks[i] == generation once cell i has its update in the current scan
-    private byte[] marks;
-    private byte generation;
     // a growing grid before its first scan
     private boolean empty;
-    // per-scan buffers: the hit cells, the cells of one beam, the beams' end points and whether they returned
+    // per-scan buffers: the hit cells outside the window, the cells or runs of one beam, the beams' end points
+    // and whether they returned
     private int[] touched = new int[0];
     private int[] cells = new int[1024];
-    private final double[][] crossings = {new double[1024]};
     private double[] beamX = new double[0];
     private double[] beamY = new double[0];
     private boolean[] returned = new boolean[0];
+    // the near window of a scan: cells [wr0, wr1] x [wc0, wc1], wpr words a row; a bit per cell missed and hit
+    private long[] missBits = new long[0];
+    private long[] hitBits = new long[0];
+    // the same window column-major (wpc words a column), for the runs along y; folded into missBits at the end
+    private long[] columnBits = new long[0];
+    private int wpc;
+    private int wr0;
+    private int wr1;
+    private int wc0;
+    private int wc1;
+    private int wpr;
+    // updates made outside the window in the current scan: misses, hits
+    private int far;
+    private int farHits;
 
     private LogOddsGrid(GridGeometry geometry, SensorModel model, boolean growable) {
         this.model = Objects.requireNonNull(model, "model");
@@ -54,7 +68,6 @@ public final class LogOddsGrid {
         this.max = model.maxLogOdds();
         this.logOdds = new float[geometry.cellCount()];
         Arrays.fill(logOdds, Float.NaN);
-        this.marks = new byte[logOdds.length];
     }
 
     /**
@@ -163,7 +176,22 @@ public final class LogOddsGrid {
      * Inserts a scan: misses in the cells each beam passes through before its end point, a hit in the end cell; a
      * beam with no return clears up to {@code clearRange} metres and marks no hit. A cell that is both hit and
      * missed in one scan counts as hit, and each cell is updated once per scan (OctoMap's computeUpdate). Cells
-     * outside a preset grid are skipped; a growing grid grows first.
+     * outside a preset grid are skipped; a growing grid grows first. O(cells visited + window), where the window is
+     * the box of cells round the sensor within {@code nearRadius} (about {@code 1.45 / s} cells for beams s
+     * radians apart with the exact traversal, {@code 3.9 / s} with Bresenham), cut to the grid and to the scan.
+     *
+     * <p>DESIGN NOTE: each cell is updated once per scan, a hit winning over a miss, so the insertion must find the
+     * distinct cells. Two beams from one point whose directions differ by s cannot meet in a cell outside that
+     * window, so only the window needs a set of cells: a bitmap (a bit per cell, one row-major for the runs along x
+     * and one column-major for the runs along y, folded into the first at the end, and one for the hits), applied
+     * in raster order; outside it a beam's cells are its own and take their miss at once (its end cell its hit).
+     * The traversals hand over their cells as runs along the major axis ({@code RayCells.exactBreaks},
+     * {@code RayCells.bresenhamBreaks}), so a run sets its bits with a mask or two; rays that leave a preset grid or
+     * that the run kernels refuse go cell by cell. On the benchmark (910 scans of 180 beams at 1 degree, up to 25 m
+     * at 0.05 m) this replaced a byte stamp per grid cell tested at every visit (its branch mispredicted where
+     * neighbouring beams share cells, about half the time went there): in a stand-alone loop (medians of 40 logs,
+     * old and new in alternation on the shared machine) exact 101-128 ms against 122-145 ms, Bresenham 89-92 ms
+     * against 97 ms. Of the exact traversal's 12.4 M visits, 1.9 M lie outside the window at 1 degree.
      *
      * @param scan       the scan
      * @param clearRange how far a no-return beam clears, metres ({@code >= 0}; 0 clears nothing)
@@ -242,81 +270,320 @@ public final class LogOddsGrid {
             sx = (yaw == 0.0 ? dx : cos * dx + sin * dy) / res;
             sy = (yaw == 0.0 ? dy : -sin * dx + cos * dy) / res;
         }
-        // DESIGN NOTE: each cell is updated once per scan, a hit winning over a miss (OctoMap's computeUpdate).
-        // The end cells are stamped first and their hits applied last; the cells along the beams are updated as
-        // misses the first time a beam reaches them in this scan (stamp != generation), so there is no per-scan
-        // set and no second pass over the missed cells. Same updates as marking every cell and applying once.
-        byte gen = nextGeneration();
-        byte[] stamp = marks;
-        float[] lo = logOdds;
-        int hits = 0;
-        if (touched.length < n) {
-            touched = new int[n];
-        }
-        for (int i = 0; i < n; i++) {
-            if (returned[i]) {
-                int col = (int) Math.floor(ex[i]);
-                int row = (int) Math.floor(ey[i]);
-                if (row >= 0 && col >= 0 && row < rows && col < cols) {
-                    int k = row * cols + col;
-                    if (stamp[k] != gen) {
-                        stamp[k] = gen;
-                        touched[hits++] = k;
-                    }
-                }
-            }
-        }
         int startCol = (int) Math.floor(sx);
         int startRow = (int) Math.floor(sy);
         boolean bresenham = traversal == RayTracer.Traversal.BRESENHAM;
-        float missDelta = miss;
-        float lower = min;
-        float upper = max;
-        int updates = 0;
+        // the near window: the cells within `near` of the start cell (Chebyshev), inside the grid and the box of
+        // the beams' cells; only there can two beams meet
+        double extent = Math.max(Math.abs(sx), Math.abs(sy));
+        long c0 = startCol;
+        long c1 = startCol;
+        long r0 = startRow;
+        long r1 = startRow;
         for (int i = 0; i < n; i++) {
-            boolean hitEnd = returned[i];
-            if (!hitEnd && clearRange == 0) {
+            if (returned[i] || clearRange > 0) {
+                extent = Math.max(extent, Math.max(Math.abs(ex[i]), Math.abs(ey[i])));
+                long col = (long) Math.floor(ex[i]);
+                long row = (long) Math.floor(ey[i]);
+                c0 = Math.min(c0, col);
+                c1 = Math.max(c1, col);
+                r0 = Math.min(r0, row);
+                r1 = Math.max(r1, row);
+            }
+        }
+        double angles = Math.abs(p.yaw()) + Math.abs(scan.angleMin()) + n * Math.abs(scan.angleIncrement());
+        long near = extent > MAX_EXTENT ? Long.MAX_VALUE / 4
+                : nearRadius(separation(scan.angleIncrement(), n, angles), bresenham);
+        // (clamped to [0, cols] and [-1, cols - 1] so that they fit an int; empty if wc1 < wc0)
+        wc0 = (int) Math.min(Math.max(Math.max(c0, startCol - near), 0), cols);
+        wc1 = (int) Math.max(Math.min(Math.min(c1, startCol + near), cols - 1L), -1);
+        wr0 = (int) Math.min(Math.max(Math.max(r0, startRow - near), 0), rows);
+        wr1 = (int) Math.max(Math.min(Math.min(r1, startRow + near), rows - 1L), -1);
+        wpr = wc1 < wc0 ? 0 : ((wc1 - wc0) >>> 6) + 1;
+        wpc = wr1 < wr0 ? 0 : ((wr1 - wr0) >>> 6) + 1;
+        int words = wr1 < wr0 ? 0 : (wr1 - wr0 + 1) * wpr;
+        if (missBits.length < words) {
+            missBits = new long[words];
+            hitBits = new long[words];
+        }
+        if (columnBits.length < (wc1 - wc0 + 1) * wpc) {
+            columnBits = new long[(wc1 - wc0 + 1) * wpc];
+        }
+        if (touched.length < n) {
+            touched = new int[n];
+        }
+        far = 0;
+        farHits = 0;
+        for (int i = 0; i < n; i++) {
+            boolean returns = returned[i];
+            if (!returns && clearRange == 0) {
                 continue;
             }
             int endCol = (int) Math.floor(ex[i]);
             int endRow = (int) Math.floor(ey[i]);
+            boolean endInside = endRow >= 0 && endCol >= 0 && endRow < rows && endCol < cols;
+            boolean hitEnd = returns && endInside;
+            if (hitEnd) {
+                if (inWindow(endRow, endCol)) {
+                    setBits(hitBits, (endRow - wr0) * wpr, endCol - wc0, endCol - wc0);
+                } else {
+                    // outside the window the beam is the only one in its cells: no other beam ends here
+                    touched[farHits++] = endRow * cols + endCol;
+                }
+            }
             int need = RayCells.capacity(startCol, startRow, endCol, endRow, rows, cols);
             if (cells.length < need) {
                 cells = new int[Math.max(need, cells.length * 2)];
             }
             int[] buf = cells;
-            int count = bresenham ? RayCells.bresenham(startCol, startRow, endCol, endRow, rows, cols, buf)
-                    : RayCells.exact(sx, sy, ex[i], ey[i], rows, cols, buf, crossings);
-            // a returned beam's last cell is its end cell (if inside the grid): the hit, already stamped; the
-            // stamp test skips it
-            for (int k = 0; k < count; k++) {
-                int c = buf[k];
-                if (stamp[c] != gen) {
-                    stamp[c] = gen;
-                    float l = lo[c];
-                    l = (l != l ? 0f : l) + missDelta;
-                    lo[c] = l < lower ? lower : l > upper ? upper : l;
-                    updates++;
+            boolean inside = endInside && startRow >= 0 && startCol >= 0 && startRow < rows && startCol < cols;
+            int remX = Math.abs(endCol - startCol);
+            int remY = Math.abs(endRow - startRow);
+            int q = !inside ? -1 : bresenham ? Math.min(remX, remY) : RayCells.exactBreaks(sx, sy, ex[i], ey[i], buf);
+            if (q >= 0) {
+                boolean xMajor = remX >= remY;
+                if (bresenham) {
+                    RayCells.bresenhamBreaks(xMajor ? remX : remY, q, buf);
+                }
+                far += runs(buf, q, bresenham ? 1 : 0, hitEnd, xMajor, startCol, startRow,
+                        endCol >= startCol ? 1 : -1, endRow >= startRow ? 1 : -1);
+            } else {
+                int count = bresenham ? RayCells.bresenham(startCol, startRow, endCol, endRow, rows, cols, buf)
+                        : RayCells.exactSequential(sx, sy, ex[i], ey[i], rows, cols, buf);
+                int end = hitEnd ? endRow * cols + endCol : -1;
+                for (int k = 0; k < count; k++) {
+                    int c = buf[k];
+                    if (c != end) {
+                        int row = c / cols;
+                        missCell(row, c - row * cols);
+                    }
                 }
             }
         }
-        float hitDelta = hit;
-        for (int k = 0; k < hits; k++) {
-            int c = touched[k];
-            float l = lo[c];
-            l = (l != l ? 0f : l) + hitDelta;
-            lo[c] = l < lower ? lower : l > upper ? upper : l;
-        }
-        return updates + hits;
+        return far + farHits + applyWindow();
     }
 
-    /** The stamp of a new scan in {@code marks}, clearing the stamps when they wrap around. */
-    private byte nextGeneration() {
-        if (generation == Byte.MAX_VALUE) {
-            Arrays.fill(marks, (byte) 0);
-            generation = 0;
+    /**
+     * The misses of one beam given as runs ({@link RayCells#exactBreaks}): bits in the window for the cells inside
+     * it, updates for the others. The cells are monotone in both axes, so the cells inside form a prefix of the
+     * runs and of each run. Runs along x set bits of the row-major window, runs along y of the column-major one.
+     *
+     * @param breaks the run bounds: run j covers major offsets {@code breaks[j] .. breaks[j + 1] - gap}
+     * @param q      the last run
+     * @param hitEnd whether the end cell (the last of the last run) is a hit, to be left out
+     * @return the misses applied outside the window
+     */
+    private int runs(int[] breaks, int q, int gap, boolean hitEnd, boolean xMajor, int startCol, int startRow,
+            int stepX, int stepY) {
+        int cols = geometry.cols();
+        long[] bits = xMajor ? missBits : columnBits;
+        int lineWords = xMajor ? wpr : wpc;
+        int majorStart = xMajor ? startCol - wc0 : startRow - wr0;
+        int minorStart = xMajor ? startRow - wr0 : startCol - wc0;
+        int stepMajor = xMajor ? stepX : stepY;
+        int stepMinor = xMajor ? stepY : stepX;
+        // the last major offset and minor line inside the window
+        int majorLast = stepMajor > 0 ? (xMajor ? wc1 - wc0 : wr1 - wr0) - majorStart : majorStart;
+        int minorLast = stepMinor > 0 ? (xMajor ? wr1 - wr0 : wc1 - wc0) - minorStart : minorStart;
+        int majorStride = xMajor ? stepX : stepY * cols;
+        int minorStride = xMajor ? stepY * cols : stepX;
+        int start = startRow * cols + startCol;
+        int lastNear = Math.min(q, minorLast);
+        int j = 0;
+        int farFrom = q + 1;
+        for (; j <= lastNear; j++) {
+            int lo = breaks[j];
+            int hi = breaks[j + 1] - gap;
+            int nearHi = Math.min(hi, majorLast);
+            if (lo <= nearHi) {
+                int a = majorStart + stepMajor * lo;
+                int b = majorStart + stepMajor * nearHi;
+                setBits(bits, (minorStart + stepMinor * j) * lineWords, Math.min(a, b), Math.max(a, b));
+            }
+            if (hi > majorLast) {
+                farFrom = Math.max(lo, majorLast + 1);
+                break;
+            }
         }
-        return ++generation;
+        int farCells = 0;
+        if (j <= q) {
+            // the rest is outside the window: run j from farFrom (or its start), runs after it whole
+            int from = j <= lastNear ? farFrom : breaks[j];
+            for (; j <= q; j++) {
+                int hi = breaks[j + 1] - gap - (hitEnd && j == q ? 1 : 0);
+                int count = hi - from + 1;
+                if (count > 0) {
+                    missRun(start + j * minorStride + from * majorStride, count, majorStride);
+                    farCells += count;
+                }
+                from = breaks[j + 1];
+            }
+        }
+        return farCells;
+    }
+
+    /** A miss in {@code count} cells from {@code from}, {@code stride} apart (cells outside the window). */
+    private void missRun(int from, int count, int stride) {
+        float[] lo = logOdds;
+        float d = miss;
+        float lower = min;
+        float upper = max;
+        for (int i = 0, k = from; i < count; i++, k += stride) {
+            float l = lo[k];
+            l = (l != l ? 0f : l) + d;
+            lo[k] = l < lower ? lower : l > upper ? upper : l;
+        }
+    }
+
+    /**
+     * A miss in the cell {@code (row, col)} inside the grid: a bit in the window, else an update.
+     */
+    private void missCell(int row, int col) {
+        if (inWindow(row, col)) {
+            setBits(missBits, (row - wr0) * wpr, col - wc0, col - wc0);
+        } else {
+            missRun(row * geometry.cols() + col, 1, 1);
+            far++;
+        }
+    }
+
+    private boolean inWindow(int row, int col) {
+        return row >= wr0 && row <= wr1 && col >= wc0 && col <= wc1;
+    }
+
+    /** Sets the bits {@code [from, to]} of the window row that starts at word {@code at}. */
+    private static void setBits(long[] bits, int at, int from, int to) {
+        int w0 = at + (from >>> 6);
+        int w1 = at + (to >>> 6);
+        long first = -1L << from;
+        long last = -1L >>> (63 - (to & 63));
+        if (w0 == w1) {
+            bits[w0] |= first & last;
+            return;
+        }
+        bits[w0] |= first;
+        for (int w = w0 + 1; w < w1; w++) {
+            bits[w] = -1L;
+        }
+        bits[w1] |= last;
+    }
+
+    /**
+     * Applies the window's updates in raster order, a hit where a beam ended and a miss where one only passed, and
+     * the hits outside it; clears the window's bits.
+     *
+     * @return the updates made in the window and by the hits outside it
+     */
+    private int applyWindow() {
+        float[] lo = logOdds;
+        long[] misses = missBits;
+        long[] hits = hitBits;
+        int cols = geometry.cols();
+        float lower = min;
+        float upper = max;
+        int updates = 0;
+        long[] columns = columnBits;
+        for (int c = 0, k = 0; c <= wc1 - wc0; c++) {
+            long bit = 1L << c;
+            int word = c >>> 6;
+            for (int w = 0; w < wpc; w++, k++) {
+                long m = columns[k];
+                if (m != 0) {
+                    columns[k] = 0;
+                    for (int at = (w << 6) * wpr + word; m != 0; m &= m - 1) {
+                        misses[at + Long.numberOfTrailingZeros(m) * wpr] |= bit;
+                    }
+                }
+            }
+        }
+        for (int r = wr0, k = 0; r <= wr1; r++) {
+            int base = r * cols + wc0;
+            for (int w = 0; w < wpr; w++, k++) {
+                long h = hits[k];
+                long m = misses[k] & ~h;
+                if ((h | m) == 0) {
+                    continue;
+                }
+                hits[k] = 0;
+                misses[k] = 0;
+                updates += Long.bitCount(h) + Long.bitCount(m);
+                int at = base + (w << 6);
+                for (; m != 0; m &= m - 1) {
+                    int c = at + Long.numberOfTrailingZeros(m);
+                    float l = lo[c];
+                    l = (l != l ? 0f : l) + miss;
+                    lo[c] = l < lower ? lower : l > upper ? upper : l;
+                }
+                for (; h != 0; h &= h - 1) {
+                    int c = at + Long.numberOfTrailingZeros(h);
+                    float l = lo[c];
+                    l = (l != l ? 0f : l) + hit;
+                    lo[c] = l < lower ? lower : l > upper ? upper : l;
+                }
+            }
+        }
+        for (int k = 0; k < farHits; k++) {
+            int c = touched[k];
+            float l = lo[c];
+            l = (l != l ? 0f : l) + hit;
+            lo[c] = l < lower ? lower : l > upper ? upper : l;
+        }
+        return updates;
+    }
+
+    /**
+     * The least angle between two beams' directions, radians: {@code |increment|} or, if the beams go round more
+     * than half a turn, the gap between the last and the first, less the rounding of the angles; 0 if two beams may
+     * point the same way; {@code pi} for a single beam.
+     *
+     * @param increment the angle between consecutive beams
+     * @param beams     the number of beams
+     * @param angles    a bound on the magnitude of every beam angle computed
+     * @return the separation
+     */
+    static double separation(double increment, int beams, double angles) {
+        if (beams <= 1) {
+            return Math.PI;
+        }
+        double inc = Math.abs(increment);
+        double gap = 2 * Math.PI - (beams - 1) * inc;
+        return Math.max(0, Math.min(Math.min(inc, gap), Math.PI) - 16 * Math.ulp(angles) - 1e-12);
+    }
+
+    /**
+     * The radius around the start cell outside which two beams of a scan that are {@code separation} apart share
+     * no cell, in cells (Chebyshev): a cell outside it has its nearest point (exact) or its centre beyond that of
+     * the start cell (Bresenham) farther than H from the start. Exact: a visited cell contains a point of the beam,
+     * so the beam crosses the disc of radius {@code sqrt(2) / 2} round its centre, at distance {@code D >= H}: two
+     * beams through it differ by at most {@code 2 asin(r / D)}, {@code r} the radius plus a slack of 0.02 cells for
+     * the rounding of end points and crossings (coordinates below {@link #MAX_EXTENT}). Bresenham: a cell's centre
+     * lies within 0.5 of the line between the start and end cells' centres, whose direction is off the beam's by
+     * at most {@code asin(sqrt(2) / (D - 0.5))} at centre distance D along it: no sharing if
+     * {@code separation > 2 asin((sqrt(2) + e) / (D - 0.5)) + 2 asin((0.5 + e) / D)}.
+     *
+     * @param separation the least angle between beams, radians
+     * @param bresenham  the traversal
+     * @return the radius, or a huge value if there is none below 2^30
+     */
+    static long nearRadius(double separation, boolean bresenham) {
+        long none = Long.MAX_VALUE / 4;
+        double e = 0.02;
+        if (!(separation > 1e-7)) {
+            return none;
+        }
+        if (!bresenham) {
+            double h = (Math.sqrt(0.5) + e) / Math.sin(separation / 2);
+            return h < 0x1p30 ? (long) h + 2 : none;
+        }
+        double h = Math.ceil((2 * Math.sqrt(2) + 1 + 4 * e) / separation);
+        for (int k = 0; k < 64 && h < 0x1p30; k++, h++) {
+            double d = h + 1;
+            if (d - 0.5 > Math.sqrt(2) + e && 2 * Math.asin((Math.sqrt(2) + e) / (d - 0.5))
+                    + 2 * Math.asin((0.5 + e) / d) < separation) {
+                return (long) h + 1;
+            }
+        }
+        return none;
     }
 
     private float value(int i) {
@@ -363,7 +630,6 @@ public final class LogOddsGrid {
         }
         geometry = grown;
         logOdds = values;
-        marks = new byte[values.length];
         empty = false;
     }
 

@@ -1,21 +1,19 @@
 package io.envrep.core.occupancy;
 
 /**
- * The two traversals of {@link RayTracer} as kernels that write grid indices ({@code row * cols + col}) into an
- * int buffer instead of calling a visitor: the same cells in the same order, computed with the same floating-point
- * (exact) or integer (Bresenham) operations, so the cells are identical to {@link RayTracer#traverse}'s. Only
- * cells inside {@code [0, rows) x [0, cols)} are written.
+ * The two traversals of {@link RayTracer} as kernels without a visitor, computed with the same floating-point
+ * (exact) or integer (Bresenham) operations, so the cells are identical to {@link RayTracer#traverse}'s: either
+ * grid indices ({@code row * cols + col}) in an int buffer, only cells inside {@code [0, rows) x [0, cols)} written
+ * ({@link #exactSequential}, {@link #bresenham}), or, for a ray whose end cells are both inside the grid, runs of
+ * cells along the ray's major axis, one per line of the minor axis ({@link #exactBreaks}, {@link #bresenhamBreaks}).
  *
  * <p>DESIGN NOTE: the step decisions of a ray are close to random for the branch predictor, so the kernels decide
  * them without branches (the sign bit of the crossing comparison, masks from compares), and a ray whose end cells
  * are both inside the grid (every ray of a growing grid) skips the per-cell bounds test: a traversal is monotone in
  * both axes, so all its cells lie in the box of its end cells. For the exact traversal that alone gained nothing
- * measurable (the decisions still form a dependency chain); {@link #exact} removes the chain.
+ * measurable (the decisions still form a dependency chain); {@link #exactBreaks} removes the chain.
  */
 final class RayCells {
-
-    /** Crossing distances below this take the recurrence; above it the binades are long enough to batch. */
-    private static final double SHORT_BINADES = 64;
 
     private RayCells() {
     }
@@ -39,135 +37,76 @@ final class RayCells {
     }
 
     /**
-     * Amanatides-Woo cells of the segment from {@code (x0, y0)} to {@code (x1, y1)} in grid units (finite), with
-     * {@link RayTracer}'s tie rules.
+     * Amanatides-Woo cells of a segment whose end cells both lie in the grid, as runs along its major axis (x if
+     * {@code |ex - cx| >= |ey - cy|} in end cells, else y), with {@link RayTracer}'s decisions: run {@code j}, for
+     * {@code j} in {@code [0, q]}, is the {@code j}-th line of the minor axis from the start cell, and covers the
+     * major offsets {@code breaks[j] .. breaks[j + 1]} (inclusive) from the start cell, {@code breaks[0] = 0},
+     * {@code breaks[q + 1] = m}, where m and q are the major and minor cell counts. O(q).
      *
-     * <p>DESIGN NOTE: the recurrence decides each step from the previous one (a dependency chain through a
-     * multiply, a subtraction and a conversion per cell; insertion ran at 34 M updates/s with it in a CPU-time
-     * harness, 42 M with this merge). But its decisions are a merge of two sequences that
-     * do not depend on them: the x crossings {@code PX[a] = nx_a * ady} and the y crossings
-     * {@code PY[b] = ny_b * adx}, where {@code nx_a} is the start distance plus one a times, rounded as the
-     * recurrence rounds it (exact inside a binade, so computable without a chain). A step is along x iff
-     * {@code PX[a] < PY[b]} (the sign of {@code nx * ady - ny * adx}). So each crossing of the shorter axis finds
-     * its rank in the longer axis' sequence on its own (an estimate by division, corrected by comparing with the
-     * exact products), the rank places its step, and a prefix sum of the steps gives the cells. A ray with an exact
-     * tie (a crossing through a corner), with cells outside the grid, or with coordinates beyond 2^52 takes
-     * {@link #exactSequential}.
+     * <p>DESIGN NOTE: the recurrence ({@link #exactSequential}) decides each step from the previous one: a step is
+     * along the major axis iff {@code PX[a] < PY[b]}, {@code PX[a] = fl(X_a * w)} the a-th major crossing
+     * ({@code X_a} the start distance plus one a times, rounded as the recurrence rounds it, {@code w} the minor
+     * extent) and {@code PY[b]} the b-th minor one. So the minor crossing b starts its run at its rank
+     * {@code #{a < m : PX[a] < PY[b]}}, which is {@code ceil(t)} for {@code t = PY[b] / w - X_0} (clamped to
+     * {@code [0, m]}) unless t is within a rounding tolerance of an integer: {@code |X_a - (X_0 + a)| <= 2^-51 (a +
+     * 1)}, a product or quotient is off by a relative {@code 2^-52}, so {@code 2^-47 (m + q + 4)} bounds every
+     * error, and t farther than that from an integer decides every comparison as exact arithmetic would, strictly
+     * (no tie). Such a crossing (rare but for dyadic coordinates: a corner or a near-corner) makes the ray take
+     * {@link #exactSequential}. Measured on the benchmark's 163 800 beams (a stand-alone loop, median of 25): 52-57
+     * ms with a merge that found each rank from an estimate corrected against the array of the major crossings
+     * (30 ms of that to fill the array); 55-83 ms with the crossings of a correction computed on the fly from a
+     * table of binades.
      *
-     * @param x0      start, columns
-     * @param y0      start, rows
-     * @param x1      end, columns
-     * @param y1      end, rows
-     * @param rows    grid rows
-     * @param cols    grid columns
-     * @param out     receives the indices; at least {@link #capacity} long
-     * @param scratch crossing products; grown when needed and returned in {@code scratch[0]}
-     * @return the number of indices written
+     * @param x0     start, columns
+     * @param y0     start, rows
+     * @param x1     end, columns
+     * @param y1     end, rows
+     * @param breaks receives the q + 2 run bounds; at least {@link #capacity} long
+     * @return q, the number of minor steps, or -1 if the ray needs {@link #exactSequential}
      */
-    static int exact(double x0, double y0, double x1, double y1, int rows, int cols, int[] out,
-            double[][] scratch) {
+    static int exactBreaks(double x0, double y0, double x1, double y1, int[] breaks) {
         int cx = (int) Math.floor(x0);
         int cy = (int) Math.floor(y0);
-        int ex = (int) Math.floor(x1);
-        int ey = (int) Math.floor(y1);
-        boolean inside = Math.min(cx, ex) >= 0 && Math.max(cx, ex) < cols && Math.min(cy, ey) >= 0
-                && Math.max(cy, ey) < rows;
-        int remX = Math.abs(ex - cx);
-        int remY = Math.abs(ey - cy);
-        if (!inside || remX == 0 || remY == 0) {
-            return exactSequential(x0, y0, x1, y1, rows, cols, out);
-        }
-        double dx = x1 - x0;
-        double dy = y1 - y0;
-        int sx = dx > 0 ? 1 : -1;
-        int sy = dy > 0 ? 1 : -1;
-        double adx = Math.abs(dx);
-        double ady = Math.abs(dy);
-        double nx = sx > 0 ? cx + 1 - x0 : x0 - cx;
-        double ny = sy > 0 ? cy + 1 - y0 : y0 - cy;
-        // the longer axis' crossings are ranked against by the shorter one's
+        int remX = Math.abs((int) Math.floor(x1) - cx);
+        int remY = Math.abs((int) Math.floor(y1) - cy);
         boolean xMajor = remX >= remY;
         int m = xMajor ? remX : remY;
         int q = xMajor ? remY : remX;
-        double[] pm = scratch[0];
-        if (pm.length < m + q) {
-            pm = new double[Math.max(m + q, 2 * pm.length)];
-            scratch[0] = pm;
+        breaks[0] = 0;
+        breaks[q + 1] = m;
+        if (q == 0) {
+            return 0;
         }
-        // pm[0, m): the major products, pm[m, m + q): the minor ones
-        if (!products(xMajor ? nx : ny, xMajor ? ady : adx, m, pm, 0)
-                || !products(xMajor ? ny : nx, xMajor ? adx : ady, q, pm, m)) {
-            return exactSequential(x0, y0, x1, y1, rows, cols, out);
-        }
-        int dMajor = xMajor ? sx : sy * cols;
-        int dMinor = xMajor ? sy * cols : sx;
-        int n = m + q;
-        for (int k = 1; k <= n; k++) {
-            out[k] = dMajor;
-        }
+        double dx = x1 - x0;
+        double dy = y1 - y0;
+        double adx = Math.abs(dx);
+        double ady = Math.abs(dy);
+        double nx = dx > 0 ? cx + 1 - x0 : x0 - cx;
+        double ny = dy > 0 ? cy + 1 - y0 : y0 - cy;
         double start = xMajor ? nx : ny;
         double inverse = 1 / (xMajor ? ady : adx);
+        double weight = xMajor ? adx : ady;
+        // the minor crossing distances, rounded step by step as the recurrence rounds them
+        double u = xMajor ? ny : nx;
+        double tolerance = 0x1p-47 * ((double) m + q + 4);
         for (int j = 0; j < q; j++) {
-            double v = pm[m + j];
-            // about how many major crossings come first: (start + i) * w < v (an estimate: corrected below)
-            double e = Math.ceil(v * inverse - start);
-            int r = e <= 0 ? 0 : e >= m ? m : (int) e;
-            while (r < m && pm[r] < v) {
-                r++;
+            double t = u * weight * inverse - start;
+            u = u + 1;
+            double c = Math.min(Math.max(t, -0.5), m + 0.5);
+            // floor(c) for c >= -0.5, and the fraction
+            int whole = (int) (c + 1) - 1;
+            double fraction = c - whole;
+            if (!(fraction > tolerance && fraction < 1 - tolerance)) {
+                return -1;
             }
-            while (r > 0 && pm[r - 1] >= v) {
-                r--;
-            }
-            if (r < m && pm[r] == v) {
-                // a tie: the tie rules of the recurrence decide
-                return exactSequential(x0, y0, x1, y1, rows, cols, out);
-            }
-            out[r + j + 1] = dMinor;
+            breaks[j + 1] = Math.min(whole + 1, m);
         }
-        int idx = cy * cols + cx;
-        out[0] = idx;
-        for (int k = 1; k <= n; k++) {
-            idx += out[k];
-            out[k] = idx;
-        }
-        return n + 1;
+        return q;
     }
 
     /**
-     * The products {@code s_i * w} for {@code i < n}, {@code s_0 = start}, {@code s_(i+1) = s_i + 1} rounded to
-     * double as the recurrence rounds it: within a binade below 2^52 the sums are exact, so each segment is
-     * {@code (s + j) * w} without a chain; only the step into the next binade rounds.
-     *
-     * @return false if a distance reaches 2^52 (the caller takes the recurrence)
-     */
-    private static boolean products(double start, double w, int n, double[] p, int at) {
-        double v = start;
-        int i = 0;
-        // the first binades are short: the plain recurrence (its chain is one addition per element)
-        for (; i < n && v < SHORT_BINADES; i++) {
-            p[at + i] = v * w;
-            v = v + 1;
-        }
-        while (i < n) {
-            if (v >= 0x1p52) {
-                return false;
-            }
-            double limit = Math.scalb(1.0, Math.getExponent(v) + 1);
-            // v >= limit / 2, so limit - v is exact
-            int len = (int) Math.min(n - i, Math.ceil(limit - v));
-            int base = at + i;
-            for (int j = 0; j < len; j++) {
-                p[base + j] = (v + j) * w;
-            }
-            v = (v + (len - 1)) + 1;
-            i += len;
-        }
-        return true;
-    }
-
-    /**
-     * Amanatides-Woo cells as {@link #exact}, by the step-by-step recurrence of {@link RayTracer} (the reference
-     * for the merge in {@link #exact}, and its path for ties, clipped rays and huge coordinates).
+     * Amanatides-Woo cells as {@link #exactBreaks}, by the step-by-step recurrence of {@link RayTracer} (the
+     * reference for the merge in {@link #exactBreaks}, and the path for ties, clipped rays and huge coordinates).
      *
      * @param x0   start, columns
      * @param y0   start, rows
@@ -331,6 +270,41 @@ final class RayCells {
             k += inGrid(x, y, rows, cols);
         }
         return k;
+    }
+
+    /**
+     * Bresenham's cells ({@link #bresenham}) as runs along the major axis (x if {@code m = |dx| >= |dy|}, else y;
+     * {@code q} the other count): run {@code j}, for {@code j} in {@code [0, q]}, is the {@code j}-th minor line
+     * from the start cell and covers the major offsets {@code breaks[j] .. breaks[j + 1] - 1}. The error recurrence
+     * of {@link #bresenham} steps the major axis every time and the minor one after {@code k} major steps
+     * {@code floor((2 k q + m - 1) / (2 m))} times in all (by induction on its error term), so run {@code j >= 1}
+     * starts at {@code floor((2 j - 1) m / (2 q)) + 1}; these are computed by an exact running division. O(q).
+     *
+     * @param m      the major cell count
+     * @param q      the minor cell count, {@code <= m}
+     * @param breaks receives the q + 2 run bounds, {@code breaks[q + 1] = m + 1}
+     */
+    static void bresenhamBreaks(int m, int q, int[] breaks) {
+        breaks[0] = 0;
+        breaks[q + 1] = m + 1;
+        if (q == 0) {
+            return;
+        }
+        // (2 j - 1) m / (2 q) for j = 1, 2, ...: quotient k and remainder rem of a numerator growing by 2 m
+        long den = 2L * q;
+        long k = m / den;
+        long rem = m % den;
+        long stepQuotient = 2L * m / den;
+        long stepRemainder = 2L * m % den;
+        for (int j = 1; j <= q; j++) {
+            breaks[j] = (int) k + 1;
+            k += stepQuotient;
+            rem += stepRemainder;
+            // carry without a branch: all ones if rem >= den
+            long carry = ~((rem - den) >> 63);
+            rem -= den & carry;
+            k -= carry;
+        }
     }
 
     /** 1 if the cell is inside the grid, else 0. */

@@ -1,12 +1,15 @@
 package io.envrep.core.occupancy;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.envrep.core.grid.GridGeometry;
 import io.envrep.core.grid.Pose2D;
 import java.util.ArrayList;
+import java.util.HashMap;
 import java.util.Arrays;
 import java.util.List;
+import java.util.Map;
 import java.util.Random;
 import org.junit.jupiter.api.Test;
 
@@ -37,10 +40,48 @@ class ScanKernelEquivalenceTest {
         int r1 = (int) Math.floor(y1);
         int[] out = new int[RayCells.capacity(c0, r0, c1, r1, rows, cols)];
         int n = t == RayTracer.Traversal.BRESENHAM ? RayCells.bresenham(c0, r0, c1, r1, rows, cols, out)
-                : RayCells.exact(x0, y0, x1, y1, rows, cols, out, new double[][] {new double[1]});
+                : RayCells.exactSequential(x0, y0, x1, y1, rows, cols, out);
         List<Integer> cells = new ArrayList<>();
         for (int i = 0; i < n; i++) {
             cells.add(out[i]);
+        }
+        return cells;
+    }
+
+    /** The cells of the run kernels, expanded in order; null if the ray is not one they take. */
+    private static List<Integer> viaRuns(double x0, double y0, double x1, double y1, RayTracer.Traversal t,
+            int rows, int cols) {
+        int c0 = (int) Math.floor(x0);
+        int r0 = (int) Math.floor(y0);
+        int c1 = (int) Math.floor(x1);
+        int r1 = (int) Math.floor(y1);
+        if (Math.min(c0, c1) < 0 || Math.max(c0, c1) >= cols || Math.min(r0, r1) < 0 || Math.max(r0, r1) >= rows) {
+            return null;
+        }
+        int remX = Math.abs(c1 - c0);
+        int remY = Math.abs(r1 - r0);
+        boolean xMajor = remX >= remY;
+        int[] breaks = new int[RayCells.capacity(c0, r0, c1, r1, rows, cols)];
+        int q;
+        int gap;
+        if (t == RayTracer.Traversal.BRESENHAM) {
+            q = Math.min(remX, remY);
+            RayCells.bresenhamBreaks(Math.max(remX, remY), q, breaks);
+            gap = 1;
+        } else {
+            q = RayCells.exactBreaks(x0, y0, x1, y1, breaks);
+            gap = 0;
+            if (q < 0) {
+                return null;
+            }
+        }
+        int sx = c1 >= c0 ? 1 : -1;
+        int sy = r1 >= r0 ? 1 : -1;
+        List<Integer> cells = new ArrayList<>();
+        for (int j = 0; j <= q; j++) {
+            for (int k = breaks[j]; k <= breaks[j + 1] - gap; k++) {
+                cells.add(xMajor ? (r0 + sy * j) * cols + c0 + sx * k : (r0 + sy * k) * cols + c0 + sx * j);
+            }
         }
         return cells;
     }
@@ -62,6 +103,7 @@ class ScanKernelEquivalenceTest {
     @Test
     void kernels_visitTheVisitorsCellsInOrder_onSeededSegments() {
         Random random = new Random(3L);
+        int runRays = 0;
         for (int k = 0; k < 60_000; k++) {
             // small grids for clipping, large ones for long rays across binades of the crossing distances
             int rows = k % 4 == 0 ? 600 + random.nextInt(1500) : 1 + random.nextInt(24);
@@ -88,18 +130,18 @@ class ScanKernelEquivalenceTest {
                     break;
             }
             for (RayTracer.Traversal t : RayTracer.Traversal.values()) {
-                assertEquals(viaVisitor(x0, y0, x1, y1, t, rows, cols), viaKernel(x0, y0, x1, y1, t, rows, cols),
-                        t + " (" + x0 + ", " + y0 + ") -> (" + x1 + ", " + y1 + ") in " + rows + " x " + cols);
+                List<Integer> expected = viaVisitor(x0, y0, x1, y1, t, rows, cols);
+                String what = t + " (" + x0 + ", " + y0 + ") -> (" + x1 + ", " + y1 + ") in " + rows + " x " + cols;
+                assertEquals(expected, viaKernel(x0, y0, x1, y1, t, rows, cols), what);
+                List<Integer> runs = viaRuns(x0, y0, x1, y1, t, rows, cols);
+                if (runs != null) {
+                    assertEquals(expected, runs, "runs, " + what);
+                    runRays++;
+                }
             }
-            int[] out = new int[RayCells.capacity((int) Math.floor(x0), (int) Math.floor(y0), (int) Math.floor(x1),
-                    (int) Math.floor(y1), rows, cols)];
-            int n = RayCells.exactSequential(x0, y0, x1, y1, rows, cols, out);
-            List<Integer> sequential = new ArrayList<>();
-            for (int i = 0; i < n; i++) {
-                sequential.add(out[i]);
-            }
-            assertEquals(viaVisitor(x0, y0, x1, y1, RayTracer.Traversal.EXACT, rows, cols), sequential);
         }
+        // the run kernels took a fair share of the rays (the rest: clipped, or refused near a corner)
+        assertTrue(runRays > 20_000, "rays through the run kernels: " + runRays);
     }
 
     private static LaserScan randomScan(Random random, double x, double y, int beams, double rangeMax) {
@@ -196,6 +238,81 @@ class ScanKernelEquivalenceTest {
             LaserScan scan = new LaserScan(new Pose2D(4.0, 4.0, 0), 0, Math.PI / 4, ranges, 50);
             assertEquals(expected.insert(scan, 2.5, t), actual.insert(scan, 2.5, t));
             assertSameGrid(expected, actual, t.toString());
+        }
+    }
+
+    /** A scan like a real one: beams in order, long ranges, some without a return. */
+    private static LaserScan fanScan(Random random, double x, double y, int beams, double increment, double rangeMax) {
+        float[] ranges = new float[beams];
+        for (int i = 0; i < beams; i++) {
+            int kind = random.nextInt(25);
+            ranges[i] = kind == 0 ? Float.NaN : kind == 1 ? (float) rangeMax : kind == 2 ? 0f
+                    : (float) (rangeMax * (0.2 + 0.8 * random.nextDouble()));
+        }
+        return new LaserScan(new Pose2D(x, y, random.nextDouble() * 2 * Math.PI - Math.PI),
+                -beams * increment / 2, increment, ranges, rangeMax);
+    }
+
+    @Test
+    void insert_equalsTheLegacyInsertion_withCellsBeyondTheNearWindow() {
+        // long beams at 0.05 m (up to 700 cells) at the spacings of real scanners, and spacings where beams go round
+        // more than a turn or point the same way (no window bound): growing and rotated preset grids
+        Random random = new Random(3333L);
+        double[] increments = {Math.PI / 180, Math.PI / 360, Math.PI / 720, 0.0123, -Math.PI / 180, 2 * Math.PI / 200,
+            1e-9};
+        for (int trial = 0; trial < 28; trial++) {
+            RayTracer.Traversal t = RayTracer.Traversal.values()[trial % 2];
+            double increment = increments[trial / 2 % increments.length];
+            int beams = increment == 2 * Math.PI / 200 ? 230 : 60 + random.nextInt(400);
+            boolean preset = trial % 4 >= 2;
+            GridGeometry g = new GridGeometry(300 + random.nextInt(300), 300 + random.nextInt(300), 0.05,
+                    new Pose2D(-10, -12, random.nextDouble() - 0.5));
+            LegacyLogOddsGrid expected = preset ? LegacyLogOddsGrid.of(g, SensorModel.OCTOMAP)
+                    : LegacyLogOddsGrid.growing(0.05, SensorModel.OCTOMAP);
+            LogOddsGrid actual = preset ? LogOddsGrid.of(g, SensorModel.OCTOMAP)
+                    : LogOddsGrid.growing(0.05, SensorModel.OCTOMAP);
+            double x = random.nextDouble() * 4;
+            double y = random.nextDouble() * 4;
+            for (int s = 0; s < 6; s++) {
+                x += random.nextGaussian() * 0.5;
+                y += random.nextGaussian() * 0.5;
+                LaserScan scan = fanScan(random, x, y, beams, increment, 35);
+                double clear = random.nextBoolean() ? 0 : random.nextDouble() * 20;
+                assertEquals(expected.insert(scan, clear, t), actual.insert(scan, clear, t), "updates, trial "
+                        + trial + " scan " + s);
+            }
+            assertSameGrid(expected, actual, "trial " + trial + " " + t + " increment " + increment);
+        }
+    }
+
+    @Test
+    void beamsThatShareACell_shareItInsideTheNearWindow() {
+        // the bound the insertion relies on, checked by brute force with the visitor traversal
+        Random random = new Random(33333L);
+        for (int trial = 0; trial < 40; trial++) {
+            RayTracer.Traversal t = RayTracer.Traversal.values()[trial % 2];
+            double increment = new double[] {Math.PI / 180, Math.PI / 90, Math.PI / 360, 0.3}[trial / 2 % 4];
+            int beams = Math.min(360, (int) (1.9 * Math.PI / increment));
+            double x0 = 5000 + random.nextDouble();
+            double y0 = 5000 + random.nextDouble();
+            double base = random.nextDouble() * 2 * Math.PI;
+            long near = LogOddsGrid.nearRadius(LogOddsGrid.separation(increment, beams, base + beams * increment),
+                    t == RayTracer.Traversal.BRESENHAM);
+            Map<Long, Integer> firstBeam = new HashMap<>();
+            for (int i = 0; i < beams; i++) {
+                double a = base + i * increment;
+                double range = 50 + random.nextDouble() * 900;
+                int beam = i;
+                RayTracer.traverse(x0, y0, x0 + range * Math.cos(a), y0 + range * Math.sin(a), t, (row, col) -> {
+                    Integer other = firstBeam.putIfAbsent(((long) row << 32) | col, beam);
+                    if (other != null && other != beam) {
+                        long d = Math.max(Math.abs(row - 5000), Math.abs(col - 5000));
+                        assertTrue(d <= near, t + ": beams " + other + " and " + beam + " meet " + d
+                                + " cells out, window " + near);
+                    }
+                    return true;
+                });
+            }
         }
     }
 }
