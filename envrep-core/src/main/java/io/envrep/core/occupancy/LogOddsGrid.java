@@ -472,6 +472,11 @@ public final class LogOddsGrid {
      * Applies the window's updates in raster order, a hit where a beam ended and a miss where one only passed, and
      * the hits outside it; clears the window's bits.
      *
+     * <p>DESIGN NOTE: a word of 64 misses takes one loop over consecutive values, others one bit at a time (the
+     * loop's exit mispredicts once a word). Runs of ones across a whole row, one loop each, were slower for
+     * Bresenham, whose 8-connected lines leave holes that cut the rows into short runs: 106-126 ms against 106 ms
+     * a log (exact 102-110 against 113-116 ms; medians of 40 in alternation on the loaded machine).
+     *
      * @return the updates made in the window and by the hits outside it
      */
     private int applyWindow() {
@@ -508,11 +513,16 @@ public final class LogOddsGrid {
                 misses[k] = 0;
                 updates += Long.bitCount(h) + Long.bitCount(m);
                 int at = base + (w << 6);
-                for (; m != 0; m &= m - 1) {
-                    int c = at + Long.numberOfTrailingZeros(m);
-                    float l = lo[c];
-                    l = (l != l ? 0f : l) + miss;
-                    lo[c] = l < lower ? lower : l > upper ? upper : l;
+                if (m == -1L) {
+                    // a word of misses (most words near the sensor): one loop over 64 consecutive values
+                    missRun(at, 64, 1);
+                } else {
+                    for (; m != 0; m &= m - 1) {
+                        int c = at + Long.numberOfTrailingZeros(m);
+                        float l = lo[c];
+                        l = (l != l ? 0f : l) + miss;
+                        lo[c] = l < lower ? lower : l > upper ? upper : l;
+                    }
                 }
                 for (; h != 0; h &= h - 1) {
                     int c = at + Long.numberOfTrailingZeros(h);

@@ -52,8 +52,8 @@ final class RayCells {
      * 1)}, a product or quotient is off by a relative {@code 2^-52}, so {@code 2^-47 (m + q + 4)} bounds every
      * error, and t farther than that from an integer decides every comparison as exact arithmetic would, strictly
      * (no tie). Such a crossing (rare but for dyadic coordinates: a corner or a near-corner) makes the ray take
-     * {@link #exactSequential}. Measured on the benchmark's 163 800 beams (a stand-alone loop, median of 25): 52-57
-     * ms with a merge that found each rank from an estimate corrected against the array of the major crossings
+     * {@link #exactSequential}. Measured on the benchmark's 163 800 beams (a stand-alone loop, median of 25): 16-18
+     * ms; 52-57 ms with a merge that found each rank from an estimate corrected against the array of the major crossings
      * (30 ms of that to fill the array); 55-83 ms with the crossings of a correction computed on the fly from a
      * table of binades.
      *
@@ -89,17 +89,19 @@ final class RayCells {
         // the minor crossing distances, rounded step by step as the recurrence rounds them
         double u = xMajor ? ny : nx;
         double tolerance = 0x1p-47 * ((double) m + q + 4);
+        double last = m + 0.5;
         for (int j = 0; j < q; j++) {
             double t = u * weight * inverse - start;
             u = u + 1;
-            double c = Math.min(Math.max(t, -0.5), m + 0.5);
-            // floor(c) for c >= -0.5, and the fraction
-            int whole = (int) (c + 1) - 1;
+            // (compares, not Math.min and max: their NaN and -0 rules cost 10 of 28 ms on the benchmark's beams)
+            double c = t < -0.5 ? -0.5 : t > last ? last : t;
+            double whole = Math.floor(c);
             double fraction = c - whole;
             if (!(fraction > tolerance && fraction < 1 - tolerance)) {
                 return -1;
             }
-            breaks[j + 1] = Math.min(whole + 1, m);
+            int rank = (int) whole + 1;
+            breaks[j + 1] = rank < m ? rank : m;
         }
         return q;
     }
