@@ -48,6 +48,7 @@ public final class LogOddsGrid {
     private long[] hitBits = new long[0];
     // the same window column-major (wpc words a column), for the runs along y; folded into missBits at the end
     private long[] columnBits = new long[0];
+    private final long[] block = new long[64];
     private int wpc;
     private int wr0;
     private int wr1;
@@ -451,6 +452,21 @@ public final class LogOddsGrid {
         return row >= wr0 && row <= wr1 && col >= wc0 && col <= wc1;
     }
 
+    /**
+     * Transposes a 64 x 64 bit matrix in place: bit j of {@code a[i]} goes to bit i of {@code a[j]} (six rounds of
+     * swapping blocks, Hacker's Delight 7-3).
+     */
+    private static void transpose(long[] a) {
+        long m = 0x00000000FFFFFFFFL;
+        for (int j = 32; j != 0; j >>>= 1, m ^= m << j) {
+            for (int k = 0; k < 64; k = ((k | j) + 1) & ~j) {
+                long t = ((a[k] >>> j) ^ a[k | j]) & m;
+                a[k | j] ^= t;
+                a[k] ^= t << j;
+            }
+        }
+    }
+
     /** Sets the bits {@code [from, to]} of the window row that starts at word {@code at}. */
     private static void setBits(long[] bits, int at, int from, int to) {
         int w0 = at + (from >>> 6);
@@ -472,7 +488,9 @@ public final class LogOddsGrid {
      * Applies the window's updates in raster order, a hit where a beam ended and a miss where one only passed, and
      * the hits outside it; clears the window's bits.
      *
-     * <p>DESIGN NOTE: a word of 64 misses takes one loop over consecutive values, others one bit at a time (the
+     * <p>DESIGN NOTE: the column-major bits are folded in by transposing 64 x 64 blocks (empty blocks skipped):
+     * Bresenham 78-85 ms a log against 86-95 ms with a scattered OR per bit, exact unchanged (85-91 against 84-88
+     * ms). A word of 64 misses takes one loop over consecutive values, others one bit at a time (the
      * loop's exit mispredicts once a word). Runs of ones across a whole row, one loop each, were slower for
      * Bresenham, whose 8-connected lines leave holes that cut the rows into short runs: 106-126 ms against 106 ms
      * a log (exact 102-110 against 113-116 ms; medians of 40 in alternation on the loaded machine).
@@ -487,17 +505,29 @@ public final class LogOddsGrid {
         float lower = min;
         float upper = max;
         int updates = 0;
+        // the column-major bits into the row-major ones, by 64 x 64 blocks
         long[] columns = columnBits;
-        for (int c = 0, k = 0; c <= wc1 - wc0; c++) {
-            long bit = 1L << c;
-            int word = c >>> 6;
-            for (int w = 0; w < wpc; w++, k++) {
-                long m = columns[k];
-                if (m != 0) {
+        long[] t = block;
+        int width = wc1 - wc0 + 1;
+        int height = wr1 - wr0 + 1;
+        for (int v = 0; v < wpr; v++) {
+            int blockCols = Math.min(64, width - (v << 6));
+            for (int w = 0; w < wpc; w++) {
+                long any = 0;
+                for (int i = 0, k = (v << 6) * wpc + w; i < blockCols; i++, k += wpc) {
+                    long x = columns[k];
                     columns[k] = 0;
-                    for (int at = (w << 6) * wpr + word; m != 0; m &= m - 1) {
-                        misses[at + Long.numberOfTrailingZeros(m) * wpr] |= bit;
-                    }
+                    t[i] = x;
+                    any |= x;
+                }
+                if (any == 0) {
+                    continue;
+                }
+                Arrays.fill(t, blockCols, 64, 0L);
+                transpose(t);
+                int blockRows = Math.min(64, height - (w << 6));
+                for (int i = 0, k = (w << 6) * wpr + v; i < blockRows; i++, k += wpr) {
+                    misses[k] |= t[i];
                 }
             }
         }
