@@ -281,6 +281,8 @@ final class RayCells {
      * of {@link #bresenham} steps the major axis every time and the minor one after {@code k} major steps
      * {@code floor((2 k q + m - 1) / (2 m))} times in all (by induction on its error term), so run {@code j >= 1}
      * starts at {@code floor((2 j - 1) m / (2 q)) + 1}; these are computed by an exact running division. O(q).
+     * (DESIGN NOTE: two interleaved chains for odd and even j, to halve the carry's dependency chain, changed
+     * nothing measurable: minimum 67-70 against 66-68 ms a log.)
      *
      * @param m      the major cell count
      * @param q      the minor cell count, {@code <= m}
