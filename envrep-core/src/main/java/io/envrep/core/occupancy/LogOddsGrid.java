@@ -36,16 +36,16 @@ public final class LogOddsGrid {
     private float[] logOdds;
     // a growing grid before its first scan
     private boolean empty;
-    // per-scan buffers: the hit cells outside the window, the cells or runs of one beam, the beams' end points
-    // and whether they returned
+    // per-scan buffers: the hit cells (grid index, and bit in the window or -1), the cells or runs of one beam, the
+    // beams' end points and whether they returned
     private int[] touched = new int[0];
+    private int[] touchedBits = new int[0];
     private int[] cells = new int[1024];
     private double[] beamX = new double[0];
     private double[] beamY = new double[0];
     private boolean[] returned = new boolean[0];
-    // the near window of a scan: cells [wr0, wr1] x [wc0, wc1], wpr words a row; a bit per cell missed and hit
+    // the near window of a scan: cells [wr0, wr1] x [wc0, wc1], wpr words a row; a bit per cell passed or hit
     private long[] missBits = new long[0];
-    private long[] hitBits = new long[0];
     // the same window column-major (wpc words a column), for the runs along y; folded into missBits at the end
     private long[] columnBits = new long[0];
     private final long[] block = new long[64];
@@ -55,9 +55,9 @@ public final class LogOddsGrid {
     private int wc0;
     private int wc1;
     private int wpr;
-    // updates made outside the window in the current scan: misses, hits
+    // the misses made outside the window in the current scan, the hits
     private int far;
-    private int farHits;
+    private int hits;
 
     private LogOddsGrid(GridGeometry geometry, SensorModel model, boolean growable) {
         this.model = Objects.requireNonNull(model, "model");
@@ -305,16 +305,16 @@ public final class LogOddsGrid {
         int words = wr1 < wr0 ? 0 : (wr1 - wr0 + 1) * wpr;
         if (missBits.length < words) {
             missBits = new long[words];
-            hitBits = new long[words];
         }
         if (columnBits.length < (wc1 - wc0 + 1) * wpc) {
             columnBits = new long[(wc1 - wc0 + 1) * wpc];
         }
         if (touched.length < n) {
             touched = new int[n];
+            touchedBits = new int[n];
         }
         far = 0;
-        farHits = 0;
+        hits = 0;
         for (int i = 0; i < n; i++) {
             boolean returns = returned[i];
             if (!returns && clearRange == 0) {
@@ -324,13 +324,12 @@ public final class LogOddsGrid {
             int endRow = (int) Math.floor(ey[i]);
             boolean endInside = endRow >= 0 && endCol >= 0 && endRow < rows && endCol < cols;
             boolean hitEnd = returns && endInside;
+            // the end cell's bit is set with the beam's misses; outside the window the beam is the only one in its
+            // cells, and the end cell is left out of them
+            boolean farHit = hitEnd && !inWindow(endRow, endCol);
             if (hitEnd) {
-                if (inWindow(endRow, endCol)) {
-                    setBits(hitBits, (endRow - wr0) * wpr, endCol - wc0, endCol - wc0);
-                } else {
-                    // outside the window the beam is the only one in its cells: no other beam ends here
-                    touched[farHits++] = endRow * cols + endCol;
-                }
+                touched[hits] = endRow * cols + endCol;
+                touchedBits[hits++] = farHit ? -1 : ((endRow - wr0) * wpr << 6) + endCol - wc0;
             }
             int need = RayCells.capacity(startCol, startRow, endCol, endRow, rows, cols);
             if (cells.length < need) {
@@ -346,12 +345,12 @@ public final class LogOddsGrid {
                 if (bresenham) {
                     RayCells.bresenhamBreaks(xMajor ? remX : remY, q, buf);
                 }
-                far += runs(buf, q, bresenham ? 1 : 0, hitEnd, xMajor, startCol, startRow,
+                far += runs(buf, q, bresenham ? 1 : 0, farHit, xMajor, startCol, startRow,
                         endCol >= startCol ? 1 : -1, endRow >= startRow ? 1 : -1);
             } else {
                 int count = bresenham ? RayCells.bresenham(startCol, startRow, endCol, endRow, rows, cols, buf)
                         : RayCells.exactSequential(sx, sy, ex[i], ey[i], rows, cols, buf);
-                int end = hitEnd ? endRow * cols + endCol : -1;
+                int end = farHit ? endRow * cols + endCol : -1;
                 for (int k = 0; k < count; k++) {
                     int c = buf[k];
                     if (c != end) {
@@ -361,7 +360,7 @@ public final class LogOddsGrid {
                 }
             }
         }
-        return far + farHits + applyWindow();
+        return far + applyWindow();
     }
 
     /**
@@ -371,10 +370,10 @@ public final class LogOddsGrid {
      *
      * @param breaks the run bounds: run j covers major offsets {@code breaks[j] .. breaks[j + 1] - gap}
      * @param q      the last run
-     * @param hitEnd whether the end cell (the last of the last run) is a hit, to be left out
+     * @param farHit whether the end cell (the last of the last run) is a hit outside the window, to be left out
      * @return the misses applied outside the window
      */
-    private int runs(int[] breaks, int q, int gap, boolean hitEnd, boolean xMajor, int startCol, int startRow,
+    private int runs(int[] breaks, int q, int gap, boolean farHit, boolean xMajor, int startCol, int startRow,
             int stepX, int stepY) {
         int cols = geometry.cols();
         long[] bits = xMajor ? missBits : columnBits;
@@ -411,7 +410,7 @@ public final class LogOddsGrid {
             // the rest is outside the window: run j from farFrom (or its start), runs after it whole
             int from = j <= lastNear ? farFrom : breaks[j];
             for (; j <= q; j++) {
-                int hi = breaks[j + 1] - gap - (hitEnd && j == q ? 1 : 0);
+                int hi = breaks[j + 1] - gap - (farHit && j == q ? 1 : 0);
                 int count = hi - from + 1;
                 if (count > 0) {
                     missRun(start + j * minorStride + from * majorStride, count, majorStride);
@@ -485,8 +484,8 @@ public final class LogOddsGrid {
     }
 
     /**
-     * Applies the window's updates in raster order, a hit where a beam ended and a miss where one only passed, and
-     * the hits outside it; clears the window's bits.
+     * Applies the hits, each cell once, and the window's misses in raster order (where a beam passed and none
+     * ended); clears the window's bits.
      *
      * <p>DESIGN NOTE: the column-major bits are folded in by transposing 64 x 64 blocks (empty blocks skipped):
      * Bresenham 78-85 ms a log against 86-95 ms with a scattered OR per bit, exact unchanged (85-91 against 84-88
@@ -495,12 +494,11 @@ public final class LogOddsGrid {
      * Bresenham, whose 8-connected lines leave holes that cut the rows into short runs: 106-126 ms against 106 ms
      * a log (exact 102-110 against 113-116 ms; medians of 40 in alternation on the loaded machine).
      *
-     * @return the updates made in the window and by the hits outside it
+     * @return the updates made in the window and by the hits
      */
     private int applyWindow() {
         float[] lo = logOdds;
         long[] misses = missBits;
-        long[] hits = hitBits;
         int cols = geometry.cols();
         float lower = min;
         float upper = max;
@@ -531,17 +529,31 @@ public final class LogOddsGrid {
                 }
             }
         }
+        // the hits first, each cell once: a hit in the window takes its bit
+        for (int k = 0; k < hits; k++) {
+            int b = touchedBits[k];
+            if (b >= 0) {
+                long mask = 1L << b;
+                if ((misses[b >>> 6] & mask) == 0) {
+                    continue;
+                }
+                misses[b >>> 6] &= ~mask;
+            }
+            int c = touched[k];
+            float l = lo[c];
+            l = (l != l ? 0f : l) + hit;
+            lo[c] = l < lower ? lower : l > upper ? upper : l;
+            updates++;
+        }
         for (int r = wr0, k = 0; r <= wr1; r++) {
             int base = r * cols + wc0;
             for (int w = 0; w < wpr; w++, k++) {
-                long h = hits[k];
-                long m = misses[k] & ~h;
-                if ((h | m) == 0) {
+                long m = misses[k];
+                if (m == 0) {
                     continue;
                 }
-                hits[k] = 0;
                 misses[k] = 0;
-                updates += Long.bitCount(h) + Long.bitCount(m);
+                updates += Long.bitCount(m);
                 int at = base + (w << 6);
                 if (m == -1L) {
                     // a word of misses (most words near the sensor): one loop over 64 consecutive values
@@ -554,19 +566,7 @@ public final class LogOddsGrid {
                         lo[c] = l < lower ? lower : l > upper ? upper : l;
                     }
                 }
-                for (; h != 0; h &= h - 1) {
-                    int c = at + Long.numberOfTrailingZeros(h);
-                    float l = lo[c];
-                    l = (l != l ? 0f : l) + hit;
-                    lo[c] = l < lower ? lower : l > upper ? upper : l;
-                }
             }
-        }
-        for (int k = 0; k < farHits; k++) {
-            int c = touched[k];
-            float l = lo[c];
-            l = (l != l ? 0f : l) + hit;
-            lo[c] = l < lower ? lower : l > upper ? upper : l;
         }
         return updates;
     }
