@@ -44,7 +44,7 @@ public final class LogOddsGrid {
     private double[] beamX = new double[0];
     private double[] beamY = new double[0];
     private boolean[] returned = new boolean[0];
-    // the near window of a scan: cells [wr0, wr1] x [wc0, wc1], wpr words a row; a bit per cell passed or hit
+    // the near window of a scan: cells [wr0, wr1] x [wc0, wc1], wpr words a row; a bit per cell a beam reached
     private long[] missBits = new long[0];
     // the same window column-major (wpc words a column), for the runs along y; folded into missBits at the end
     private long[] columnBits = new long[0];
@@ -183,16 +183,19 @@ public final class LogOddsGrid {
      *
      * <p>DESIGN NOTE: each cell is updated once per scan, a hit winning over a miss, so the insertion must find the
      * distinct cells. Two beams from one point whose directions differ by s cannot meet in a cell outside that
-     * window, so only the window needs a set of cells: a bitmap (a bit per cell, one row-major for the runs along x
-     * and one column-major for the runs along y, folded into the first at the end, and one for the hits), applied
-     * in raster order; outside it a beam's cells are its own and take their miss at once (its end cell its hit).
-     * The traversals hand over their cells as runs along the major axis ({@code RayCells.exactBreaks},
-     * {@code RayCells.bresenhamBreaks}), so a run sets its bits with a mask or two; rays that leave a preset grid or
-     * that the run kernels refuse go cell by cell. On the benchmark (910 scans of 180 beams at 1 degree, up to 25 m
-     * at 0.05 m) this replaced a byte stamp per grid cell tested at every visit (its branch mispredicted where
-     * neighbouring beams share cells, about half the time went there): in a stand-alone loop (medians of 40 logs,
-     * old and new in alternation on the shared machine) exact 101-128 ms against 122-145 ms, Bresenham 89-92 ms
-     * against 97 ms. Of the exact traversal's 12.4 M visits, 1.9 M lie outside the window at 1 degree.
+     * window, so only the window needs a set of cells: a bitmap (a bit per cell: row-major for the runs along x,
+     * column-major for the runs along y, folded into the first at the end), applied in raster order after the hits
+     * (a list: a hit in the window takes its cell's bit, so a second hit there finds it gone); outside the window a
+     * beam's cells are its own and take their miss at once, its end cell its hit. The traversals hand over their
+     * cells as runs along the major axis ({@code RayCells.exactBreaks}, {@code RayCells.bresenhamBreaks}), so a run
+     * sets its bits with a mask or two; rays that leave a preset grid, or that the exact run kernel refuses, go
+     * cell by cell. This replaced a byte stamp per grid cell tested at every visit (its branch mispredicted where
+     * neighbouring beams share cells, about half the time went there). On the benchmark (910 scans of 180 beams at
+     * 1 degree, up to 25 m at 0.05 m; 12.4 M exact visits, 1.9 M of them outside the window) the first version of
+     * this, in a stand-alone loop (medians of 40 logs, old and new in alternation on the shared machine), took exact
+     * 101-128 ms against 122-145 ms, Bresenham 89-92 ms against 97 ms; the final numbers are in the benchmark
+     * notes. Tried and dropped: a window twice or three times the bound for the exact traversal (fewer scattered
+     * updates outside it, more sparse words in it): no measurable change.
      *
      * @param scan       the scan
      * @param clearRange how far a no-return beam clears, metres ({@code >= 0}; 0 clears nothing)

@@ -315,4 +315,23 @@ class ScanKernelEquivalenceTest {
             }
         }
     }
+
+    @Test
+    void insert_beamsEndingInOneCellOfTheWindow_hitItOnce() {
+        // beams a degree apart: their window is bounded; short equal ranges end several beams in one cell, longer
+        // ones pass through it
+        for (RayTracer.Traversal t : RayTracer.Traversal.values()) {
+            LegacyLogOddsGrid expected = LegacyLogOddsGrid.growing(0.1, SensorModel.OCTOMAP);
+            LogOddsGrid actual = LogOddsGrid.growing(0.1, SensorModel.OCTOMAP);
+            float[] ranges = new float[12];
+            for (int i = 0; i < ranges.length; i++) {
+                ranges[i] = i % 3 == 2 ? 3.7f : 0.26f;
+            }
+            LaserScan scan = new LaserScan(new Pose2D(0.03, 0.04, 0.2), -0.1, Math.PI / 180, ranges, 30);
+            for (int s = 0; s < 3; s++) {
+                assertEquals(expected.insert(scan, 0, t), actual.insert(scan, 0, t), t + " scan " + s);
+            }
+            assertSameGrid(expected, actual, t.toString());
+        }
+    }
 }
