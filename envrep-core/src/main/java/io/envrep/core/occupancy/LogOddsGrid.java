@@ -195,7 +195,11 @@ public final class LogOddsGrid {
      * this, in a stand-alone loop (medians of 40 logs, old and new in alternation on the shared machine), took exact
      * 101-128 ms against 122-145 ms, Bresenham 89-92 ms against 97 ms; the final numbers are in the benchmark
      * notes. Tried and dropped: a window twice or three times the bound for the exact traversal (fewer scattered
-     * updates outside it, more sparse words in it): no measurable change.
+     * updates outside it, more sparse words in it): no measurable change. For Bresenham, a reach per beam from the
+     * angles between the exact integer lines of neighbouring beams (within 2 indices; the others by the bound),
+     * which shrank the mean window from 35 700 to 15 800 cells and moved 1.5 M of the 5.7 M updates out of it:
+     * no measurable change either (minimum 92-96 against 90-95 ms a log on the loaded machine), so the per-cell
+     * cost is the update itself, in or out of the window.
      *
      * @param scan       the scan
      * @param clearRange how far a no-return beam clears, metres ({@code >= 0}; 0 clears nothing)
