@@ -53,9 +53,10 @@ final class RayCells {
      * error, and t farther than that from an integer decides every comparison as exact arithmetic would, strictly
      * (no tie). Such a crossing (rare but for dyadic coordinates: a corner or a near-corner) makes the ray take
      * {@link #exactSequential}. Measured on the benchmark's 163 800 beams (a stand-alone loop, median of 25): 16-18
-     * ms; 52-57 ms with a merge that found each rank from an estimate corrected against the array of the major crossings
-     * (30 ms of that to fill the array); 55-83 ms with the crossings of a correction computed on the fly from a
-     * table of binades.
+     * ms; 52-57 ms with the merge this replaced, which found each rank from an estimate corrected against an array of
+     * the major crossings (30 ms of that to fill the array); 55-83 ms with the crossings of a correction computed on
+     * the fly from a table of binades. (Earlier, in a CPU-time harness, insertion ran at 34 M updates/s with the
+     * recurrence and 42 M with that merge.)
      *
      * @param x0     start, columns
      * @param y0     start, rows
