@@ -39,7 +39,7 @@ public final class LogOddsGrid {
     // per-scan buffers: the hit cells (grid index, and bit in the window or -1), the cells or runs of one beam, the
     // beams' end points and whether they returned
     private int[] touched = new int[0];
-    private int[] touchedBits = new int[0];
+    private long[] touchedBits = new long[0];
     private int[] cells = new int[1024];
     private double[] beamX = new double[0];
     private double[] beamY = new double[0];
@@ -318,7 +318,7 @@ public final class LogOddsGrid {
         }
         if (touched.length < n) {
             touched = new int[n];
-            touchedBits = new int[n];
+            touchedBits = new long[n];
         }
         far = 0;
         hits = 0;
@@ -336,7 +336,7 @@ public final class LogOddsGrid {
             boolean farHit = hitEnd && !inWindow(endRow, endCol);
             if (hitEnd) {
                 touched[hits] = endRow * cols + endCol;
-                touchedBits[hits++] = farHit ? -1 : ((endRow - wr0) * wpr << 6) + endCol - wc0;
+                touchedBits[hits++] = farHit ? -1 : ((long) (endRow - wr0) * wpr << 6) + endCol - wc0;
             }
             int need = RayCells.capacity(startCol, startRow, endCol, endRow, rows, cols);
             if (cells.length < need) {
@@ -538,13 +538,14 @@ public final class LogOddsGrid {
         }
         // the hits first, each cell once: a hit in the window takes its bit
         for (int k = 0; k < hits; k++) {
-            int b = touchedBits[k];
+            long b = touchedBits[k];
             if (b >= 0) {
                 long mask = 1L << b;
-                if ((misses[b >>> 6] & mask) == 0) {
+                int word = (int) (b >>> 6);
+                if ((misses[word] & mask) == 0) {
                     continue;
                 }
-                misses[b >>> 6] &= ~mask;
+                misses[word] &= ~mask;
             }
             int c = touched[k];
             float l = lo[c];
