@@ -23,6 +23,9 @@ public final class LogOddsGrid {
     /** Cells added on each side when a growing grid must grow. */
     private static final int GROWTH_MARGIN = 64;
 
+    /** Fewer bits than this in a 64 x 64 block of the column-major window are folded one by one, not transposed. */
+    private static final int SPARSE_BLOCK = 96;
+
     /** Grid coordinates (cells) up to which the near window's bound holds; beyond, the window is every cell. */
     static final double MAX_EXTENT = 0x1p30;
 
@@ -494,9 +497,10 @@ public final class LogOddsGrid {
      * Applies the hits, each cell once, and the window's misses in raster order (where a beam passed and none
      * ended); clears the window's bits.
      *
-     * <p>DESIGN NOTE: the column-major bits are folded in by transposing 64 x 64 blocks (empty blocks skipped):
-     * Bresenham 78-85 ms a log against 86-95 ms with a scattered OR per bit, exact unchanged (85-91 against 84-88
-     * ms). A word of 64 misses takes one loop over consecutive values, others one bit at a time (the
+     * <p>DESIGN NOTE: the column-major bits are folded in by transposing 64 x 64 blocks: Bresenham 78-85 ms a log
+     * against 86-95 ms with a scattered OR per bit, exact unchanged (85-91 against 84-88 ms); blocks with fewer
+     * than {@link #SPARSE_BLOCK} bits (about the cost of a transpose) still take an OR per bit: Bresenham medians
+     * 119-123 against 124-127 ms on a busier machine, three pairs (400 bits: 121-124 ms). A word of 64 misses takes one loop over consecutive values, others one bit at a time (the
      * loop's exit mispredicts once a word). Runs of ones across a whole row, one loop each, were slower for
      * Bresenham, whose 8-connected lines leave holes that cut the rows into short runs: 106-126 ms against 106 ms
      * a log (exact 102-110 against 113-116 ms; medians of 40 in alternation on the loaded machine).
@@ -518,14 +522,21 @@ public final class LogOddsGrid {
         for (int v = 0; v < wpr; v++) {
             int blockCols = Math.min(64, width - (v << 6));
             for (int w = 0; w < wpc; w++) {
-                long any = 0;
+                int bits = 0;
                 for (int i = 0, k = (v << 6) * wpc + w; i < blockCols; i++, k += wpc) {
                     long x = columns[k];
                     columns[k] = 0;
                     t[i] = x;
-                    any |= x;
+                    bits += Long.bitCount(x);
                 }
-                if (any == 0) {
+                if (bits < SPARSE_BLOCK) {
+                    // few bits: one OR each
+                    for (int i = 0; i < blockCols; i++) {
+                        long bit = 1L << i;
+                        for (long x = t[i]; x != 0; x &= x - 1) {
+                            misses[((w << 6) + Long.numberOfTrailingZeros(x)) * wpr + v] |= bit;
+                        }
+                    }
                     continue;
                 }
                 Arrays.fill(t, blockCols, 64, 0L);
