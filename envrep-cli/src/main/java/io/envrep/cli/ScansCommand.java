@@ -31,7 +31,8 @@ import picocli.CommandLine.Spec;
         description = "Builds an occupancy map from the FLASER scans of a CARMEN log (.gz read directly) with the "
                 + "seed's log-odds model and OctoMap's sensor model (hit 0.7, miss 0.4, clamping 0.1192 / 0.971): "
                 + "misses along each beam, a hit at its end; a reading >= --range-max is a no-return beam that "
-                + "clears up to --clear-range and marks nothing. The grid grows to fit the scans.")
+                + "clears up to --clear-range and marks nothing. The grid grows to fit the scans and is written cut to "
+                + "the observed cells plus --margin.")
 final class ScansCommand implements Callable<Integer> {
 
     @Spec
@@ -64,6 +65,11 @@ final class ScansCommand implements Callable<Integer> {
             description = "ray cells: exact (every cell the beam passes, default) or bresenham (as nav2)")
     private RayTracer.Traversal traversal;
 
+    @Option(names = "--margin", defaultValue = "10", paramLabel = "CELLS",
+            description = "unobserved cells kept round the observed ones (default 10); the map is cut to the box of "
+                    + "the observed cells plus this margin")
+    private int margin;
+
     @Option(names = "--quiet", description = "no progress on stderr")
     private boolean quiet;
 
@@ -84,6 +90,9 @@ final class ScansCommand implements Callable<Integer> {
         if (!(clearRange >= 0) || !Double.isFinite(clearRange)) {
             throw new ParameterException(spec.commandLine(), "--clear-range: must be finite and >= 0, got "
                     + clearRange);
+        }
+        if (margin < 0) {
+            throw new ParameterException(spec.commandLine(), "--margin: must be >= 0 cells, got " + margin);
         }
         MapFiles.requireGridOutput(out);
         if (picture != null && !MapFiles.extension(picture).equals("png")) {
@@ -116,7 +125,7 @@ final class ScansCommand implements Callable<Integer> {
         if (scans == 0) {
             throw new CliException(CliException.DATA, log + ": no FLASER lines; expected a CARMEN laser log");
         }
-        OccupancyGrid map = grid.toGrid();
+        OccupancyGrid map = grid.trimmed(margin).toGrid();
         AtomicOutputs outputs = new AtomicOutputs();
         MapFiles.addGrid(outputs, out, OccupancyValues.of(map), RosMap.Mode.TRINARY, RosMap.ImageFormat.PGM);
         if (picture != null) {

@@ -71,6 +71,23 @@ class ScansCommandTest {
         assertEquals(CellState.OCCUPIED, grid.state(wall.row(), wall.col()));
         assertTrue(j.get("occupied").asInt() > 100 && j.get("free").asInt() > 2000, r.out());
         assertTrue(Files.exists(dir.resolve("room.png")));
+        // cut to the observed cells (the 6 m x 4 m room and its walls: 121 x 81 cells) plus 10 cells a side
+        assertEquals(grid.geometry().rows(), j.get("rows").asInt());
+        assertTrue(grid.geometry().cols() <= 123 + 20 && grid.geometry().rows() <= 83 + 20, r.out());
+        Path tight = dir.resolve("tight.npy");
+        DemoCommandTest.Result r0 = DemoCommandTest.run("scans", log.toString(), "--resolution", "0.05", "--out",
+                tight.toString(), "--margin", "0", "--json");
+        assertEquals(0, r0.code(), r0.err());
+        JsonNode j0 = new ObjectMapper().readTree(r0.out());
+        assertEquals(j.get("rows").asInt() - 20, j0.get("rows").asInt());
+        assertEquals(j.get("cols").asInt() - 20, j0.get("cols").asInt());
+        assertEquals(j.get("free").asInt(), j0.get("free").asInt());
+        assertEquals(j.get("occupied").asInt(), j0.get("occupied").asInt());
+        DemoCommandTest.Result bad = DemoCommandTest.run("scans", log.toString(), "--resolution", "0.05", "--out",
+                dir.resolve("bad.npy").toString(), "--margin", "-1");
+        assertEquals(2, bad.code(), bad.err());
+        assertTrue(bad.err().contains("--margin"), bad.err());
+        assertTrue(Files.notExists(dir.resolve("bad.npy")));
     }
 
     @Test

@@ -693,6 +693,64 @@ public final class LogOddsGrid {
     }
 
     /**
+     * A preset copy cut to the box of the observed cells (log-odds not {@code NaN}) plus {@code marginCells} on
+     * every side, clipped to this grid, with the same cells at the same world positions (the origin moves by whole
+     * cells, along the yaw). A growing grid keeps up to half its size as unobserved margin (it grows geometrically);
+     * this drops it. A grid with no observed cell gives a 1 x 1 copy of its cell (0, 0). O(cells).
+     *
+     * @param marginCells unobserved cells to keep round the box, {@code >= 0}
+     * @return the copy
+     * @throws IllegalArgumentException if marginCells is negative
+     */
+    public LogOddsGrid trimmed(int marginCells) {
+        if (marginCells < 0) {
+            throw new IllegalArgumentException("margin must be >= 0 cells, got " + marginCells);
+        }
+        int rows = geometry.rows();
+        int cols = geometry.cols();
+        int r0 = rows;
+        int r1 = -1;
+        int c0 = cols;
+        int c1 = -1;
+        for (int r = 0; r < rows; r++) {
+            int offset = r * cols;
+            for (int c = 0; c < cols; c++) {
+                if (!Float.isNaN(logOdds[offset + c])) {
+                    c0 = Math.min(c0, c);
+                    c1 = Math.max(c1, c);
+                    r0 = Math.min(r0, r);
+                    r1 = r;
+                }
+            }
+        }
+        if (r1 < 0) {
+            r0 = 0;
+            r1 = 0;
+            c0 = 0;
+            c1 = 0;
+        } else {
+            r0 = Math.max(0, r0 - marginCells);
+            c0 = Math.max(0, c0 - marginCells);
+            r1 = (int) Math.min(rows - 1L, (long) r1 + marginCells);
+            c1 = (int) Math.min(cols - 1L, (long) c1 + marginCells);
+        }
+        double res = geometry.resolution();
+        Pose2D o = geometry.origin();
+        double cos = Math.cos(o.yaw());
+        double sin = Math.sin(o.yaw());
+        double dx = c0 * res;
+        double dy = r0 * res;
+        GridGeometry cut = new GridGeometry(r1 - r0 + 1, c1 - c0 + 1, res, new Pose2D(
+                o.x() + (o.yaw() == 0.0 ? dx : cos * dx - sin * dy), o.y() + (o.yaw() == 0.0 ? dy : sin * dx + cos * dy),
+                o.yaw()));
+        LogOddsGrid copy = new LogOddsGrid(cut, model, false);
+        for (int r = r0; r <= r1; r++) {
+            System.arraycopy(logOdds, r * cols + c0, copy.logOdds, (r - r0) * cut.cols(), cut.cols());
+        }
+        return copy;
+    }
+
+    /**
      * The trinary grid: unknown where never observed, occupied where {@code p >= occupiedAtLeast}, free where
      * {@code p <= freeAtMost}, unknown in between.
      *

@@ -121,6 +121,71 @@ class LogOddsGridTest {
     }
 
     @Test
+    void trimmed_keepsEveryObservedCellAtItsWorldPosition_andCutsTheRest() {
+        java.util.Random random = new java.util.Random(20261217L);
+        LogOddsGrid growing = LogOddsGrid.growing(0.05, SensorModel.OCTOMAP);
+        LogOddsGrid rotated = LogOddsGrid.of(new GridGeometry(300, 260, 0.05, new Pose2D(-6.0, -7.5, 0.7)),
+                SensorModel.OCTOMAP);
+        for (int k = 0; k < 12; k++) {
+            float[] ranges = new float[90];
+            for (int i = 0; i < ranges.length; i++) {
+                ranges[i] = (float) (0.5 + 4 * random.nextDouble());
+            }
+            LaserScan scan = new LaserScan(new Pose2D(random.nextDouble() * 2, random.nextDouble(), random.nextDouble()),
+                    -Math.PI / 2, Math.PI / 90, ranges, 30);
+            growing.insert(scan, 0, RayTracer.Traversal.EXACT);
+            rotated.insert(scan, 0, RayTracer.Traversal.BRESENHAM);
+        }
+        for (LogOddsGrid g : List.of(growing, rotated)) {
+            for (int margin : new int[] {0, 3, 100000}) {
+                LogOddsGrid t = g.trimmed(margin);
+                GridGeometry a = g.geometry();
+                GridGeometry b = t.geometry();
+                int observed = 0;
+                int r0 = Integer.MAX_VALUE;
+                int c0 = Integer.MAX_VALUE;
+                int r1 = -1;
+                int c1 = -1;
+                for (int r = 0; r < a.rows(); r++) {
+                    for (int c = 0; c < a.cols(); c++) {
+                        float l = g.logOdds(r, c);
+                        if (Float.isNaN(l)) {
+                            continue;
+                        }
+                        observed++;
+                        r0 = Math.min(r0, r);
+                        c0 = Math.min(c0, c);
+                        r1 = Math.max(r1, r);
+                        c1 = Math.max(c1, c);
+                        io.envrep.core.grid.WorldPoint w = a.cellCenter(r, c);
+                        var cell = b.worldToCell(w).orElseThrow(() -> new AssertionError("observed cell cut off"));
+                        assertEquals(l, t.logOdds(cell.row(), cell.col()), "at " + w);
+                    }
+                }
+                assertTrue(observed > 1000, "scans observed cells");
+                // the box of the observed cells plus the margin, clipped to the grid, at the same world position
+                int top = Math.max(0, r0 - margin);
+                int left = Math.max(0, c0 - margin);
+                assertEquals(Math.min(a.rows() - 1, r1 + margin) - top + 1, b.rows());
+                assertEquals(Math.min(a.cols() - 1, c1 + margin) - left + 1, b.cols());
+                for (int[] rc : new int[][] {{0, 0}, {b.rows() - 1, b.cols() - 1}, {b.rows() / 2, 0}}) {
+                    io.envrep.core.grid.WorldPoint here = b.cellCenter(rc[0], rc[1]);
+                    io.envrep.core.grid.WorldPoint there = a.cellCenter(rc[0] + top, rc[1] + left);
+                    assertEquals(there.x(), here.x(), 1e-9);
+                    assertEquals(there.y(), here.y(), 1e-9);
+                    assertEquals(Float.floatToIntBits(g.logOdds(rc[0] + top, rc[1] + left)),
+                            Float.floatToIntBits(t.logOdds(rc[0], rc[1])));
+                }
+            }
+        }
+        assertTrue(growing.trimmed(0).geometry().cellCount() < growing.geometry().cellCount() / 2,
+                "the growing grid's unobserved margin is cut");
+        LogOddsGrid empty = LogOddsGrid.of(GridGeometry.of(5, 7, 0.1), SensorModel.OCTOMAP).trimmed(2);
+        assertEquals(1, empty.geometry().cellCount());
+        assertThrows(IllegalArgumentException.class, () -> growing.trimmed(-1));
+    }
+
+    @Test
     void badInput_isRefused() {
         assertThrows(IllegalArgumentException.class, () -> new SensorModel(0.4, 0.4, 0.1, 0.9));
         assertThrows(IllegalArgumentException.class, () -> new LaserScan(Pose2D.ORIGIN, 0, 0, new float[1], 10));
