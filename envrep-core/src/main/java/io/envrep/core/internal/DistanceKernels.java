@@ -758,9 +758,12 @@ public final class DistanceKernels {
      * t - 1, computed in the step before). It replaced a separable kernel (column pass, then two sweeps per row,
      * four rows interleaved): in a stand-alone timing on the office maps, medians of 60 and 15 repetitions, the
      * raster took 2.3-3.8 ms against 4.0-6.8 ms at 1024^2 and 52-65 ms against 88-110 ms at 4096^2, in
-     * alternation. Before that, seven row-pass ideas for the separable kernel were measured and dropped (transposed
-     * cache-blocked sweeps, runs of equal vertical distance, column strips with seed summaries, rows first, sign-mask
-     * minimum, eight rows at once, a scratch forward sweep).
+     * alternation (one chain at a time: 5.3 ms at 1024^2). With four chains the passes are bound by the
+     * instructions per cell, not by memory: bands of rows sized to stay in the 2 MiB L2, each band's two passes back
+     * to back, were no faster, nor was arithmetic on the code in place of the start table. Before the raster, seven
+     * row-pass ideas for the separable kernel were measured and dropped (transposed cache-blocked sweeps, runs of
+     * equal vertical distance, column strips with seed summaries, rows first, sign-mask minimum, eight rows at once,
+     * a scratch forward sweep).
      *
      * @param codes cell codes, row-major; not modified
      * @param rows  number of rows
