@@ -791,7 +791,7 @@ public final class DistanceKernels {
             int[][] last = new int[bands][cols];
             Bands.run(pool, bands, 1, (b0, b1) -> {
                 for (int b = b0; b < b1; b++) {
-                    seedRows(codes, cols, seed, start, tops[b], tops[b + 1], first[b], last[b]);
+                    seedRows(codes, cols, seed, tops[b], tops[b + 1], first[b], last[b]);
                 }
             });
             int[][] above = new int[bands][];
@@ -834,13 +834,12 @@ public final class DistanceKernels {
 
     /**
      * The first and the last seed row of every column in rows {@code [r0, r1)}: {@code first[c]} (MAX_VALUE if
-     * none) and {@code last[c]} (-1 if none); {@code seed[code]} marks a seed, and {@code start[code]} is 0 for one.
+     * none) and {@code last[c]} (-1 if none); {@code seed[code]} marks a seed.
      * DESIGN NOTE: eight cells are tested at once ({@link SeedWords}) and only words with a seed are looked at
      * cell by cell: 0.85 ms against 1.3 ms for a test of every cell and 3.4 ms for a branch-free max/min update
      * of every cell, at 1024^2 (stand-alone, office map, medians of 60).
      */
-    private static void seedRows(byte[] codes, int cols, boolean[] seed, int[] start, int r0, int r1, int[] first,
-            int[] last) {
+    private static void seedRows(byte[] codes, int cols, boolean[] seed, int r0, int r1, int[] first, int[] last) {
         java.util.Arrays.fill(first, Integer.MAX_VALUE);
         java.util.Arrays.fill(last, -1);
         SeedWords words = SeedWords.of(seed);
@@ -850,18 +849,18 @@ public final class DistanceKernels {
             for (; c + 8 <= cols; c += 8) {
                 if (words.anySeed(codes, offset + c)) {
                     for (int k = c; k < c + 8; k++) {
-                        markSeed(codes, start, offset, k, r, first, last);
+                        markSeed(codes, seed, offset, k, r, first, last);
                     }
                 }
             }
             for (; c < cols; c++) {
-                markSeed(codes, start, offset, c, r, first, last);
+                markSeed(codes, seed, offset, c, r, first, last);
             }
         }
     }
 
-    private static void markSeed(byte[] codes, int[] start, int offset, int c, int r, int[] first, int[] last) {
-        if (start[codes[offset + c] & 0xFF] == 0) {
+    private static void markSeed(byte[] codes, boolean[] seed, int offset, int c, int r, int[] first, int[] last) {
+        if (seed[codes[offset + c] & 0xFF]) {
             last[c] = r;
             if (first[c] == Integer.MAX_VALUE) {
                 first[c] = r;
