@@ -49,6 +49,13 @@ public class ScanBenchmark {
     @Param({""})
     public String log;
 
+    /**
+     * 0 (the default): a fresh growing grid; more: a preset square grid of this many metres a side centred on the
+     * first scan's pose, so that beams leave it (as in a rolling window round a robot).
+     */
+    @Param({"0"})
+    public double presetMeters;
+
     /** Ray traversal. */
     @Param({"EXACT", "BRESENHAM"})
     public RayTracer.Traversal traversal;
@@ -107,14 +114,22 @@ public class ScanBenchmark {
     }
 
     /**
-     * Inserts every scan into a fresh growing grid at 0.05 m.
+     * Inserts every scan into a fresh growing grid at 0.05 m (or the preset grid of {@link #presetMeters}).
      *
      * @param counters receives the number of cell updates
      * @return the grid
      */
     @Benchmark
     public LogOddsGrid insertLog(Counters counters) {
-        LogOddsGrid grid = LogOddsGrid.growing(0.05, SensorModel.OCTOMAP);
+        LogOddsGrid grid;
+        if (presetMeters > 0) {
+            int n = (int) Math.ceil(presetMeters / 0.05);
+            Pose2D first = scans.get(0).pose();
+            grid = LogOddsGrid.of(new GridGeometry(n, n, 0.05, new Pose2D(first.x() - presetMeters / 2,
+                    first.y() - presetMeters / 2, 0)), SensorModel.OCTOMAP);
+        } else {
+            grid = LogOddsGrid.growing(0.05, SensorModel.OCTOMAP);
+        }
         long updates = 0;
         for (LaserScan s : scans) {
             updates += grid.insert(s, 0, traversal);

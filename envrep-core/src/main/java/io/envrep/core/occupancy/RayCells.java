@@ -11,7 +11,9 @@ package io.envrep.core.occupancy;
  * them without branches (the sign bit of the crossing comparison, masks from compares), and a ray whose end cells
  * are both inside the grid (every ray of a growing grid) skips the per-cell bounds test: a traversal is monotone in
  * both axes, so all its cells lie in the box of its end cells. For the exact traversal that alone gained nothing
- * measurable (the decisions still form a dependency chain); {@link #exactBreaks} removes the chain.
+ * measurable (the decisions still form a dependency chain); {@link #exactBreaks} removes the chain. A ray that
+ * leaves the grid stops there (being monotone, it cannot come back), and one whose end cells' box misses the grid
+ * is not walked at all.
  */
 final class RayCells {
 
@@ -145,6 +147,10 @@ final class RayCells {
         int idx = cy * cols + cx;
         boolean inside = Math.min(cx, ex) >= 0 && Math.max(cx, ex) < cols && Math.min(cy, ey) >= 0
                 && Math.max(cy, ey) < rows;
+        if (Math.max(cx, ex) < 0 || Math.min(cx, ex) >= cols || Math.max(cy, ey) < 0 || Math.min(cy, ey) >= rows) {
+            // the cells lie in the box of the end cells, which misses the grid
+            return 0;
+        }
         if (inside) {
             int k = 0;
             out[k++] = idx;
@@ -199,19 +205,31 @@ final class RayCells {
             cy += sy & my;
             idx += (dix & mx) + (diy & my);
             out[k] = idx;
-            k += inGrid(cx, cy, rows, cols);
+            if (inGrid(cx, cy, rows, cols) != 0) {
+                k++;
+            } else if (k > 0) {
+                return k;
+            }
         }
         for (; remX > 0; remX--) {
             cx += sx;
             idx += dix;
             out[k] = idx;
-            k += inGrid(cx, cy, rows, cols);
+            if (inGrid(cx, cy, rows, cols) != 0) {
+                k++;
+            } else if (k > 0) {
+                return k;
+            }
         }
         for (; remY > 0; remY--) {
             cy += sy;
             idx += diy;
             out[k] = idx;
-            k += inGrid(cx, cy, rows, cols);
+            if (inGrid(cx, cy, rows, cols) != 0) {
+                k++;
+            } else if (k > 0) {
+                return k;
+            }
         }
         return k;
     }
@@ -243,6 +261,9 @@ final class RayCells {
         int negDy = -dy;
         boolean inside = Math.min(x0, x1) >= 0 && Math.max(x0, x1) < cols && Math.min(y0, y1) >= 0
                 && Math.max(y0, y1) < rows;
+        if (Math.max(x0, x1) < 0 || Math.min(x0, x1) >= cols || Math.max(y0, y1) < 0 || Math.min(y0, y1) >= rows) {
+            return 0;
+        }
         int k = 0;
         if (inside) {
             out[k++] = idx;
@@ -270,7 +291,11 @@ final class RayCells {
             y += sy & my;
             idx += (dix & mx) + (diy & my);
             out[k] = idx;
-            k += inGrid(x, y, rows, cols);
+            if (inGrid(x, y, rows, cols) != 0) {
+                k++;
+            } else if (k > 0) {
+                return k;
+            }
         }
         return k;
     }
