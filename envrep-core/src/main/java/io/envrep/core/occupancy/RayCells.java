@@ -8,12 +8,12 @@ package io.envrep.core.occupancy;
  * cells along the ray's major axis, one per line of the minor axis ({@link #exactBreaks}, {@link #bresenhamBreaks}).
  *
  * <p>DESIGN NOTE: the step decisions of a ray are close to random for the branch predictor, so the kernels decide
- * them without branches (the sign bit of the crossing comparison, masks from compares), and a ray whose end cells
- * are both inside the grid (every ray of a growing grid) skips the per-cell bounds test: a traversal is monotone in
- * both axes, so all its cells lie in the box of its end cells. For the exact traversal that alone gained nothing
- * measurable (the decisions still form a dependency chain); {@link #exactBreaks} removes the chain. A ray that
- * leaves the grid stops there (being monotone, it cannot come back), and one whose end cells' box misses the grid
- * is not walked at all.
+ * them without branches (the sign bit of the crossing comparison, masks from compares). A traversal is monotone in
+ * both axes, so all its cells lie in the box of its end cells: a ray whose box misses the grid is not walked, one
+ * that has left the grid stops there, and a ray whose end cells are both inside the grid (every ray of a growing
+ * grid) goes to the run kernels, which need no bounds test and, for the exact traversal, no dependency chain
+ * through the step decisions. The cell-by-cell kernels serve clipped rays and the rays {@link #exactBreaks}
+ * refuses.
  */
 final class RayCells {
 
@@ -145,43 +145,9 @@ final class RayCells {
         int dix = sx;
         int diy = sy * cols;
         int idx = cy * cols + cx;
-        boolean inside = Math.min(cx, ex) >= 0 && Math.max(cx, ex) < cols && Math.min(cy, ey) >= 0
-                && Math.max(cy, ey) < rows;
         if (Math.max(cx, ex) < 0 || Math.min(cx, ex) >= cols || Math.max(cy, ey) < 0 || Math.min(cy, ey) >= rows) {
             // the cells lie in the box of the end cells, which misses the grid
             return 0;
-        }
-        if (inside) {
-            int k = 0;
-            out[k++] = idx;
-            while (remX > 0 && remY > 0) {
-                double c = nx * ady - ny * adx;
-                int mx;
-                int my;
-                if (c == 0) {
-                    mx = tieX;
-                    my = tieY;
-                } else {
-                    // -1 when c < 0 (step x), else 0 (step y); c is never -0.0 here (c == 0 caught it)
-                    mx = (int) (Double.doubleToRawLongBits(c) >> 63);
-                    my = ~mx;
-                }
-                remX += mx;
-                remY += my;
-                nx -= mx;
-                ny -= my;
-                idx += (dix & mx) + (diy & my);
-                out[k++] = idx;
-            }
-            for (; remX > 0; remX--) {
-                idx += dix;
-                out[k++] = idx;
-            }
-            for (; remY > 0; remY--) {
-                idx += diy;
-                out[k++] = idx;
-            }
-            return k;
         }
         int k = 0;
         out[k] = idx;
@@ -194,6 +160,7 @@ final class RayCells {
                 mx = tieX;
                 my = tieY;
             } else {
+                // -1 when c < 0 (step x), else 0 (step y); c is never -0.0 here (c == 0 caught it)
                 mx = (int) (Double.doubleToRawLongBits(c) >> 63);
                 my = ~mx;
             }
@@ -259,31 +226,15 @@ final class RayCells {
         int diy = sy * cols;
         int idx = y0 * cols + x0;
         int negDy = -dy;
-        boolean inside = Math.min(x0, x1) >= 0 && Math.max(x0, x1) < cols && Math.min(y0, y1) >= 0
-                && Math.max(y0, y1) < rows;
         if (Math.max(x0, x1) < 0 || Math.min(x0, x1) >= cols || Math.max(y0, y1) < 0 || Math.min(y0, y1) >= rows) {
             return 0;
         }
         int k = 0;
-        if (inside) {
-            out[k++] = idx;
-            while (x != x1 || y != y1) {
-                int e2 = 2 * err;
-                // -1 where RayTracer's "e2 > -dy" and "e2 < dx" hold (compared in long: no overflow)
-                int mx = (int) (((long) negDy - e2) >> 63);
-                int my = (int) (((long) e2 - dx) >> 63);
-                err += (negDy & mx) + (dx & my);
-                x += sx & mx;
-                y += sy & my;
-                idx += (dix & mx) + (diy & my);
-                out[k++] = idx;
-            }
-            return k;
-        }
         out[k] = idx;
         k += inGrid(x, y, rows, cols);
         while (x != x1 || y != y1) {
             int e2 = 2 * err;
+            // -1 where RayTracer's "e2 > -dy" and "e2 < dx" hold (compared in long: no overflow)
             int mx = (int) (((long) negDy - e2) >> 63);
             int my = (int) (((long) e2 - dx) >> 63);
             err += (negDy & mx) + (dx & my);
