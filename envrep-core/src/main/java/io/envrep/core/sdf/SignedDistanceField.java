@@ -107,9 +107,9 @@ public final class SignedDistanceField {
             DistanceKernels.transform(options.metric(), codes, g.rows(), g.cols(), free, in, pool);
         }
         // Each transform is 0 exactly on its own seeds and positive elsewhere, and the two seed sets are
-        // complements: so out - in is +outside on non-obstacles and -inside on obstacles (one vectorised loop). All
-        // obstacles: the inside transform has no seed (NO_SEED everywhere); no obstacle: out is NO_SEED =
-        // PLUS_INFINITY and in is 0.
+        // complements: so out - in is +outside on non-obstacles and -inside on obstacles (one loop, no code
+        // lookups). All obstacles: the inside transform has no seed (NO_SEED everywhere); no obstacle: out is
+        // NO_SEED = PLUS_INFINITY and in is 0.
         if (in[0] == DistanceKernels.NO_SEED) {
             java.util.Arrays.fill(out, MINUS_INFINITY);
         } else {
