@@ -3,6 +3,9 @@ package io.envrep.core.internal;
 import io.envrep.core.distance.DistanceMetric;
 import io.envrep.core.distance.UnknownCells;
 import io.envrep.core.grid.CellState;
+import java.lang.invoke.MethodHandles;
+import java.lang.invoke.VarHandle;
+import java.nio.ByteOrder;
 import java.util.concurrent.ForkJoinPool;
 
 /**
@@ -96,17 +99,15 @@ public final class DistanceKernels {
             ForkJoinPool pool) {
         final int none = rows;
         if (features == null) {
-            int[] squares = new int[2 * cols - 1];
-            for (int i = 0; i < squares.length; i++) {
-                int d = i - (cols - 1);
-                squares[i] = d * d;
+            int[] index = new int[cols];
+            for (int i = 0; i < cols; i++) {
+                index[i] = i;
             }
-            boolean seeded = columnsThenRows(codes, rows, cols, seed, out, none, pool, unseeded -> {
-                RunScratch scratch = new RunScratch(cols, squares);
+            boolean seeded = columnsThenRows(codes, rows, cols, seed, none, pool, unseeded -> {
+                RunScratch scratch = new RunScratch(cols, index);
                 return (vertical, top, count) -> {
                     for (int i = 0; i < count; i++) {
-                        euclideanRowByRuns(vertical, i * cols, out, (top + i) * cols, cols, none, unseeded,
-                                scratch);
+                        euclideanRowByRuns(vertical[i], out, (top + i) * cols, cols, none, unseeded, scratch);
                     }
                 };
             });
@@ -207,10 +208,13 @@ public final class DistanceKernels {
         }
     }
 
-    /** Rows finished together by the bottom-up half of {@link #columnsThenRows}. */
+    /** Rows handed together to a {@link RowWorker} by {@link #columnsThenRows}. */
     private static final int BLOCK = 4;
     /** Fewest rows per band of the parallel {@link #columnsThenRows}. */
     private static final int MIN_BAND_ROWS = 32;
+    /** Codes read as eight-byte words, to skip equal words of two rows at once. */
+    private static final VarHandle LONGS = MethodHandles.byteArrayViewVarHandle(long[].class,
+            ByteOrder.LITTLE_ENDIAN);
 
     /** The row pass of {@link #columnsThenRows}: makes one worker, with its own scratch, per band of rows. */
     @FunctionalInterface
@@ -227,164 +231,190 @@ public final class DistanceKernels {
     @FunctionalInterface
     private interface RowWorker {
         /** Rows {@code top .. top + count - 1}, {@code count <= BLOCK}; row {@code top + i}'s vertical distances
-         * are {@code vertical[i * cols ...]}. */
-        void rows(int[] vertical, int top, int count);
+         * are {@code vertical[i]}. */
+        void rows(int[][] vertical, int top, int count);
+    }
+
+    /**
+     * The seed runs of one band of rows {@code [top, end)} along every column, found bottom up: where a run ends
+     * (a seed above a non-seed, rows {@code top - 1 .. end - 2}) an event for the row after it, with the first
+     * seed below it in the band ({@code -1}: none in the band); and per column the first and the last seed row in
+     * the band ({@code -1}: none).
+     */
+    private static final class SeedRuns {
+        final int top;
+        final int end;
+        final int[] first;
+        final int[] last;
+        // triples (row, column, next seed row or -1) in decreasing row order
+        int[] events = new int[3 * 64];
+        int count;
+
+        SeedRuns(byte[] codes, int cols, boolean[] seed, int top, int end) {
+            this.top = top;
+            this.end = end;
+            first = new int[cols];
+            last = new int[cols];
+            java.util.Arrays.fill(first, -1);
+            java.util.Arrays.fill(last, -1);
+            // the pairs of rows (r, r + 1) from the band's bottom up; first[] holds the latest run start so far
+            for (int r = end - 2; r >= Math.max(top - 1, 0); r--) {
+                int upper = r * cols;
+                int lower = upper + cols;
+                int c = 0;
+                for (; c + 8 <= cols; c += 8) {
+                    if ((long) LONGS.get(codes, upper + c) != (long) LONGS.get(codes, lower + c)) {
+                        pair(codes, seed, upper, lower, r, c, c + 8);
+                    }
+                }
+                pair(codes, seed, upper, lower, r, c, cols);
+            }
+            int bottom = (end - 1) * cols;
+            int head = top * cols;
+            for (int c = 0; c < cols; c++) {
+                if (seed[codes[bottom + c] & 0xFF]) {
+                    last[c] = end - 1;
+                }
+                if (seed[codes[head + c] & 0xFF]) {
+                    first[c] = top;
+                }
+            }
+        }
+
+        private void pair(byte[] codes, boolean[] seed, int upper, int lower, int r, int from, int to) {
+            for (int c = from; c < to; c++) {
+                boolean above = seed[codes[upper + c] & 0xFF];
+                if (above != seed[codes[lower + c] & 0xFF]) {
+                    if (above) {
+                        // a run ends at row r: the row after it learns the next seed below
+                        if (r >= top && last[c] < 0) {
+                            last[c] = r;
+                        }
+                        if (count == events.length) {
+                            events = java.util.Arrays.copyOf(events, 2 * count);
+                        }
+                        events[count++] = r + 1;
+                        events[count++] = c;
+                        events[count++] = first[c];
+                    } else {
+                        first[c] = r + 1;
+                    }
+                }
+            }
+        }
     }
 
     /**
      * The column pass (vertical distance to the nearest seed of the same column, {@code none} for a column without
-     * seed) fused with a row pass, in two passes over the output. DESIGN NOTE: a top-down half writes the distance
-     * to the nearest seed above into {@code out}; a bottom-up half then finishes {@link #BLOCK} rows at a time
-     * into a small scratch (the nearest seed below comes from the row below) and hands them to the row pass while
-     * they are in cache, which writes {@code out}. With a pool the rows are cut into bands that run both halves
-     * independently; between the halves, per column, the last seed of each band above (from its bottom row) and
-     * the first seed of each band below (a binary search in the band's top-down distances, which stay "none" down
-     * to the first seed) give every band the seeds outside it. The parallel version thus makes the same two passes
-     * instead of three (column pass in bands of columns, then the row pass in bands of rows), and every cell gets
-     * the same integer as sequentially.
+     * seed) fused with a row pass, which gets the rows {@link #BLOCK} at a time top down.
      *
-     * @return false if the grid has no seed (then {@code out} is left partly written; the caller fills it)
+     * <p>DESIGN NOTE: the vertical distance is {@code min(r - P, max(S - r, 0))}, P the last seed row above the
+     * run of non-seeds r is in and S the first seed row at or below r, and P and S change only where a run of
+     * seeds ends. So a first pass finds the run ends bottom up (two rows compared eight codes at a time, equal
+     * words skipped; the cells where a seed run ends become events that carry the next seed row), and the second,
+     * top down, applies each row's events to P and S and computes the row's distances in one vectorisable loop
+     * into a small scratch that the row pass reads while it is in cache. The output is written once, by the row
+     * pass; the top-down and bottom-up sweeps this replaced wrote and read it as an intermediate (at 4096^2 they
+     * took 40 % of the transform, bound by memory). With the fill below, the sequential EDT of the office maps went
+     * from 7.2 to 3.7-4.7 ms at 1024^2 and from 100-106 to 56-61 ms at 4096^2 (stand-alone medians of 60 and 20,
+     * old and new jars in alternation). With a pool, bands of rows find their events in parallel;
+     * per column the last seed above each band and the first seed below it come from the bands' first and last
+     * seed rows, so every cell gets the same integer as sequentially.
+     *
+     * @return false if the grid has no seed (nothing is written then; the caller fills "no seed")
      */
-    private static boolean columnsThenRows(byte[] codes, int rows, int cols, boolean[] seed, int[] out, int none,
+    private static boolean columnsThenRows(byte[] codes, int rows, int cols, boolean[] seed, int none,
             ForkJoinPool pool, RowPass pass) {
-        int[] start = startValues(seed, none);
-        int bands = pool == null ? 1 : Math.min(4 * pool.getParallelism(), rows / MIN_BAND_ROWS);
-        if (bands <= 1) {
-            downwardRows(codes, cols, start, out, 0, rows);
-            int last = (rows - 1) * cols;
-            if (!anyColumnHasSeed(out, last, cols, none)) {
-                return false;
-            }
-            int[] below = new int[cols];
-            java.util.Arrays.fill(below, none);
-            upwardRows(out, cols, 0, rows, null, below, pass.worker(!allColumnsHaveSeed(out, last, cols, none)));
-            return true;
-        }
+        int bands = pool == null ? 1 : Math.max(1, Math.min(4 * pool.getParallelism(), rows / MIN_BAND_ROWS));
         int[] tops = new int[bands + 1];
         for (int b = 0; b <= bands; b++) {
             tops[b] = (int) ((long) rows * b / bands);
         }
+        SeedRuns[] runs = new SeedRuns[bands];
         Bands.run(pool, bands, 1, (b0, b1) -> {
             for (int b = b0; b < b1; b++) {
-                downwardRows(codes, cols, start, out, tops[b], tops[b + 1]);
+                runs[b] = new SeedRuns(codes, cols, seed, tops[b], tops[b + 1]);
             }
         });
-        // above[b][c]: distance from band b's top row to the nearest seed above the band; below[b][c]: from the row
-        // under band b to the nearest seed at or below it; both at most none
+        // above[b][c]: the last seed row above band b (-none if none); below[b][c]: the first seed row under it
+        // (2 rows if none, so that S - r > none)
         int[][] above = new int[bands][cols];
         int[][] below = new int[bands][cols];
-        java.util.Arrays.fill(above[0], none);
-        // a band has a seed in a column iff its bottom row's top-down distance there is finite
+        java.util.Arrays.fill(above[0], -none);
+        for (int b = 1; b < bands; b++) {
+            int[] last = runs[b - 1].last;
+            for (int c = 0; c < cols; c++) {
+                above[b][c] = last[c] >= 0 ? last[c] : above[b - 1][c];
+            }
+        }
+        java.util.Arrays.fill(below[bands - 1], 2 * rows);
+        for (int b = bands - 2; b >= 0; b--) {
+            int[] first = runs[b + 1].first;
+            for (int c = 0; c < cols; c++) {
+                below[b][c] = first[c] >= 0 ? first[c] : below[b + 1][c];
+            }
+        }
         boolean seeded = false;
-        for (int b = 0; b < bands; b++) {
-            seeded |= anyColumnHasSeed(out, (tops[b + 1] - 1) * cols, cols, none);
+        boolean unseeded = false;
+        int[] lastBand = runs[bands - 1].last;
+        for (int c = 0; c < cols; c++) {
+            boolean has = lastBand[c] >= 0 || above[bands - 1][c] >= 0;
+            seeded |= has;
+            unseeded |= !has;
         }
         if (!seeded) {
             return false;
         }
-        for (int b = 1; b < bands; b++) {
-            int height = tops[b] - tops[b - 1];
-            int bottom = (tops[b] - 1) * cols;
-            for (int c = 0; c < cols; c++) {
-                int d = out[bottom + c];
-                above[b][c] = d != none ? d + 1 : Math.min(none, above[b - 1][c] + height);
-            }
-        }
-        java.util.Arrays.fill(below[bands - 1], none);
-        boolean unseeded = false;
-        for (int b = bands - 2; b >= 0; b--) {
-            int top = tops[b + 1];
-            int end = tops[b + 2];
-            int height = end - top;
-            int bottom = (end - 1) * cols;
-            for (int c = 0; c < cols; c++) {
-                if (out[bottom + c] == none) {
-                    below[b][c] = Math.min(none, below[b + 1][c] + height);
-                } else {
-                    // the first row of the band whose top-down distance is finite holds its first seed
-                    int lo = top;
-                    int hi = end - 1;
-                    while (lo < hi) {
-                        int mid = (lo + hi) >>> 1;
-                        if (out[mid * cols + c] == none) {
-                            lo = mid + 1;
-                        } else {
-                            hi = mid;
-                        }
-                    }
-                    below[b][c] = lo - top;
-                }
-            }
-        }
-        for (int c = 0; c < cols; c++) {
-            unseeded |= Math.min(above[bands - 1][c], out[(rows - 1) * cols + c]) == none;
-        }
         boolean someUnseeded = unseeded;
         Bands.run(pool, bands, 1, (b0, b1) -> {
             for (int b = b0; b < b1; b++) {
-                upwardRows(out, cols, tops[b], tops[b + 1], b == 0 ? null : above[b], below[b].clone(),
-                        pass.worker(someUnseeded));
+                verticalRows(runs[b], cols, none, above[b], below[b], pass.worker(someUnseeded));
             }
         });
         return true;
     }
 
-    /** The top-down half of the column pass over rows {@code [r0, r1)}, as if no seed were above row r0. */
-    private static void downwardRows(byte[] codes, int cols, int[] start, int[] out, int r0, int r1) {
-        int first = r0 * cols;
-        for (int c = 0; c < cols; c++) {
-            out[first + c] = start[codes[first + c] & 0xFF];
-        }
-        for (int r = r0 + 1; r < r1; r++) {
-            int offset = r * cols;
-            int up = offset - cols;
-            for (int c = 0; c < cols; c++) {
-                out[offset + c] = Math.min(out[up + c] + 1, start[codes[offset + c] & 0xFF]);
-            }
-        }
-    }
-
     /**
-     * The bottom-up half over rows {@code [r0, r1)}, {@link #BLOCK} rows at a time, each block then handed to the
-     * worker. {@code above} (null for none) is the distance from row r0 to the nearest seed above the rows,
-     * {@code below} the vertical distance of row r1 (modified).
+     * The vertical distances of one band's rows from its seed runs, {@link #BLOCK} rows at a time top down, each
+     * block handed to the worker.
+     *
+     * @param above per column the last seed row above the band ({@code -none} if none); not modified
+     * @param below per column the first seed row under the band ({@code 2 rows} if none); not modified
      */
-    private static void upwardRows(int[] out, int cols, int r0, int r1, int[] above, int[] below,
+    private static void verticalRows(SeedRuns runs, int cols, int none, int[] above, int[] below,
             RowWorker worker) {
-        int[] vertical = new int[BLOCK * cols];
-        System.arraycopy(below, 0, vertical, 0, cols);
-        for (int end = r1; end > r0;) {
-            int count = Math.min(BLOCK, end - r0);
-            int top = end - count;
-            for (int i = count - 1; i >= 0; i--) {
-                int offset = (top + i) * cols;
-                int to = i * cols;
-                // the row below is the previous block's first row (vertical[0 ..]) or this block's next row
-                int from = i == count - 1 ? 0 : to + cols;
-                if (above == null) {
-                    for (int c = 0; c < cols; c++) {
-                        vertical[to + c] = Math.min(out[offset + c], vertical[from + c] + 1);
-                    }
-                } else {
-                    int d = top + i - r0;
-                    for (int c = 0; c < cols; c++) {
-                        vertical[to + c] = Math.min(Math.min(out[offset + c], above[c] + d), vertical[from + c] + 1);
-                    }
+        int[] lastSeed = above.clone();
+        int[] nextSeed = new int[cols];
+        for (int c = 0; c < cols; c++) {
+            nextSeed[c] = runs.first[c] >= 0 ? runs.first[c] : below[c];
+        }
+        int[] events = runs.events;
+        int e = runs.count - 3;
+        int[][] vertical = new int[BLOCK][cols];
+        for (int top = runs.top; top < runs.end; top += BLOCK) {
+            int count = Math.min(BLOCK, runs.end - top);
+            for (int i = 0; i < count; i++) {
+                int r = top + i;
+                for (; e >= 0 && events[e] == r; e -= 3) {
+                    int c = events[e + 1];
+                    int next = events[e + 2];
+                    lastSeed[c] = r - 1;
+                    nextSeed[c] = next >= 0 ? next : below[c];
+                }
+                // min(r - last, max(next - r, 0), none) with masks, into a row of its own: C2 on JDK 17
+                // vectorises that, not Math.min nor a store at an offset (the operands are below 2^30, so the
+                // differences do not overflow)
+                int[] row = vertical[i];
+                for (int c = 0; c < cols; c++) {
+                    int down = nextSeed[c] - r;
+                    down &= ~(down >> 31);
+                    int d = r - lastSeed[c] - down;
+                    int g = down + (d & (d >> 31)) - none;
+                    row[c] = none + (g & (g >> 31));
                 }
             }
             worker.rows(vertical, top, count);
-            end = top;
         }
-    }
-
-    /** Whether row {@code offset} of a finished column pass has a seed in every column. */
-    private static boolean allColumnsHaveSeed(int[] vertical, int offset, int cols, int none) {
-        for (int c = 0; c < cols; c++) {
-            if (vertical[offset + c] == none) {
-                return false;
-            }
-        }
-        return true;
     }
 
     /** Scratch of one worker for {@link #euclideanRowByRuns}, reused for every row. */
@@ -392,13 +422,15 @@ public final class DistanceKernels {
         final int[] sites;
         final int[] site;
         final int[] start;
-        final int[] squares;
+        final int[] index;
+        final int[] row;
 
-        RunScratch(int cols, int[] squares) {
+        RunScratch(int cols, int[] index) {
             sites = new int[cols];
             site = new int[cols];
             start = new int[cols + 1];
-            this.squares = squares;
+            this.index = index;
+            row = new int[cols];
         }
     }
 
@@ -409,28 +441,32 @@ public final class DistanceKernels {
      * a boundary between two runs the end cell with the larger g is beaten beyond the boundary by the cell across
      * it (equal step, lower height). So {@code d(u) = min(g(u)^2, E(u))} where E is the lower envelope of the
      * parabolas at one cell per boundary (the side with the smaller g): Meijster's scan over about 1.4-5.4 % of the
-     * cells instead of all, then a branch-free fill {@code min(g(u)^2, (u - s)^2 + g(s)^2)} per envelope interval,
-     * with (u - s)^2 from a table. Scratch JMH on a loaded machine, office maps, sequential: the whole transform
+     * cells instead of all, then a branch-free fill {@code min(g(u)^2, (u - s)^2 + g(s)^2)} per envelope interval.
+     * The fill writes a scratch row copied into the output, with u from an array of indices and the minimum by
+     * masks: C2 on JDK 17 vectorises that loop, but not one with {@code Math.min}, the loop index in the
+     * arithmetic, or arrays read or written at different offsets (the table of squares and the output row this
+     * replaced; about 1.5 against 0.6 ns a cell stand-alone). Scratch JMH on a loaded machine, office maps, sequential: the whole transform
      * took 56-58 ms against 274 ms for the scan over every column at 4096^2, and 4.0-4.8 ms against 22 ms at
      * 1024^2 (fastest samples of one run); the row pass alone 33-43 ms at 4096^2. Tried and dropped: a scan over
      * every column with the separators compared as fractions (no division) still took 172 ms for the row pass
      * alone at 4096^2 (average); finding the boundaries with {@code Arrays.mismatch} (vectorised) instead of the
      * scalar loop was not faster (8.2-8.7 ms against 7.3-7.7 ms fastest samples at 1024^2, in alternation).
      *
-     * @param g        vertical distances, row at {@code go}; not modified
+     * @param g        vertical distances of the row; not modified
      * @param out      receives the squared distances at {@code oo}
      * @param unseeded whether some column has no seed (g is none there: no own term, no site)
      */
-    private static void euclideanRowByRuns(int[] g, int go, int[] out, int oo, int cols, int none,
-            boolean unseeded, RunScratch scratch) {
+    private static void euclideanRowByRuns(int[] g, int[] out, int oo, int cols, int none, boolean unseeded,
+            RunScratch scratch) {
         int[] sites = scratch.sites;
         int[] site = scratch.site;
         int[] start = scratch.start;
-        int[] squares = scratch.squares;
+        int[] index = scratch.index;
+        int[] row = scratch.row;
         int n = 0;
-        int prev = g[go];
+        int prev = g[0];
         for (int u = 1; u < cols; u++) {
-            int x = g[go + u];
+            int x = g[u];
             if (x != prev) {
                 // a one-cell run lower than both neighbours is chosen by both its boundaries: keep it once
                 int chosen = x < prev ? u : u - 1;
@@ -443,12 +479,12 @@ public final class DistanceKernels {
         int k = -1;
         for (int i = 0; i < n; i++) {
             int u = sites[i];
-            int gu = g[go + u];
+            int gu = g[u];
             int fu = gu * gu;
             while (k >= 0) {
                 int s = site[k];
                 long t = start[k];
-                int gs = g[go + s];
+                int gs = g[s];
                 if ((t - s) * (t - s) + (long) gs * gs > (t - u) * (t - u) + fu) {
                     k--;
                 } else {
@@ -463,7 +499,7 @@ public final class DistanceKernels {
                 // exact integer separator, >= start[k] >= 0 after the pop loop, so truncation is the floor; the
                 // numerator fits in an int since u^2 + g(u)^2 does (requireEuclideanFits)
                 int s = site[k];
-                int gs = g[go + s];
+                int gs = g[s];
                 int q = (u * u - s * s + fu - gs * gs) / (2 * (u - s));
                 if (q < cols - 1) {
                     k++;
@@ -474,31 +510,37 @@ public final class DistanceKernels {
         }
         if (k < 0) {
             // a single run, of a column distance (all columns without seed is excluded by the caller)
-            int own = g[go] * g[go];
+            int own = g[0] * g[0];
             java.util.Arrays.fill(out, oo, oo + cols, own);
             return;
         }
         start[k + 1] = cols;
         for (int j = 0; j <= k; j++) {
             int s = site[j];
-            int gs = g[go + s];
+            int gs = g[s];
             int height = gs * gs;
             int from = start[j];
             int to = start[j + 1];
-            int shift = cols - 1 - s;
             if (!unseeded) {
+                // g(u)^2 <= (rows - 1)^2 and (u - s)^2 + g(s)^2 are at most Integer.MAX_VALUE
+                // (requireEuclideanFits), so their difference does not overflow
                 for (int u = from; u < to; u++) {
-                    int own = g[go + u];
-                    out[oo + u] = Math.min(own * own, squares[u + shift] + height);
+                    int own = g[u];
+                    int x = index[u] - s;
+                    int e = x * x + height;
+                    int d = own * own - e;
+                    row[u] = e + (d & (d >> 31));
                 }
             } else {
                 for (int u = from; u < to; u++) {
-                    int own = g[go + u];
-                    int e = squares[u + shift] + height;
-                    out[oo + u] = own == none ? e : Math.min(own * own, e);
+                    int own = g[u];
+                    int x = index[u] - s;
+                    int e = x * x + height;
+                    row[u] = own == none ? e : Math.min(own * own, e);
                 }
             }
         }
+        System.arraycopy(row, 0, out, oo, cols);
     }
 
     /** The row pass of one or two adjacent rows ({@code lower == upper} for one). */
