@@ -14,8 +14,9 @@ import java.util.Objects;
  * the obstacles as the zero ("background") cells: {@code distance_transform_edt(grid != OCCUPIED)}.
  *
  * <p>Algorithms: {@link DistanceMetric#EUCLIDEAN} is the exact separable transform of Meijster, Roerdink and
- * Hesselink (2000) on integer squared distances; Manhattan (4-neighbour) and chessboard (8-neighbour) use two-pass
- * raster scans (Rosenfeld and Pfaltz 1966). All are exact and O(rows * cols) time; the field takes 4 bytes per
+ * Hesselink (2000) on integer squared distances; Manhattan (4-neighbour) is separable too (the same column pass,
+ * then a sweep forward and back along each row); chessboard (8-neighbour) uses a two-pass raster scan (Rosenfeld
+ * and Pfaltz 1966). All are exact and O(rows * cols) time; the field takes 4 bytes per
  * cell. Euclidean and Manhattan run in bands on a pool when {@link Options#parallelism()} gives one, with results
  * identical to the sequential ones.
  *

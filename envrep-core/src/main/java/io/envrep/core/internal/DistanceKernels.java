@@ -337,7 +337,7 @@ public final class DistanceKernels {
             }
         });
         // above[b][c]: the last seed row above band b (-none if none); below[b][c]: the first seed row under it
-        // (2 rows if none, so that S - r > none)
+        // (rows + none if none, so that S - r > none)
         int[][] above = new int[bands][cols];
         int[][] below = new int[bands][cols];
         java.util.Arrays.fill(above[0], -none);
@@ -347,7 +347,7 @@ public final class DistanceKernels {
                 above[b][c] = last[c] >= 0 ? last[c] : above[b - 1][c];
             }
         }
-        java.util.Arrays.fill(below[bands - 1], 2 * rows);
+        java.util.Arrays.fill(below[bands - 1], rows + none);
         for (int b = bands - 2; b >= 0; b--) {
             int[] first = runs[b + 1].first;
             for (int c = 0; c < cols; c++) {
@@ -379,7 +379,7 @@ public final class DistanceKernels {
      * block handed to the worker.
      *
      * @param above per column the last seed row above the band ({@code -none} if none); not modified
-     * @param below per column the first seed row under the band ({@code 2 rows} if none); not modified
+     * @param below per column the first seed row under the band ({@code rows + none} if none); not modified
      */
     private static void verticalRows(SeedRuns runs, int cols, int none, int[] above, int[] below,
             RowWorker worker) {
@@ -787,25 +787,18 @@ public final class DistanceKernels {
     }
 
     /**
-     * Exact Manhattan (L1, 4-neighbour brushfire) distance in cells, by the two-pass raster scan of Rosenfeld and
-     * Pfaltz (1966): top-down and left to right {@code d = min(start, min(up, left) + 1)}, then bottom-up and right
-     * to left {@code d = min(d, min(down, right) + 1)}. Exact for L1 and equal to a breadth-first brushfire from
-     * all seeds at once; O(rows * cols), two passes over the output. With a pool, bands of rows run on it: each band
-     * gets, as a virtual row above and below it, the exact L1 distance to the seeds outside it (from the first and
-     * the last seed of every column in the other bands), so every cell gets the same integer as sequentially.
+     * Exact Manhattan (L1, 4-neighbour brushfire) distance in cells, separably: the column pass of
+     * {@link #columnsThenRows} gives the vertical distance h to the nearest seed of each column, then each row takes
+     * {@code min_s |u - s| + h(s)} by a sweep forward ({@code f = min(h, f + 1)}) and one back. Exact for L1 and
+     * equal to a breadth-first brushfire from all seeds at once; O(rows * cols), the output written once. With a
+     * pool, bands of rows run on it, with the same integers as sequentially.
      *
-     * <p>DESIGN NOTE: each pass is a chain of dependent min-plus steps along a row (about 3 cycles each). The
-     * passes run four rows at once, each row one column behind the row before it, so that the four chains are
-     * independent and run side by side on the core (row i + 1 at column t - 1 needs only row i's value at column
-     * t - 1, computed in the step before). It replaced a separable kernel (column pass, then two sweeps per row,
-     * four rows interleaved): in a stand-alone timing on the office maps, medians of 60 and 15 repetitions, the
-     * raster took 2.3-3.8 ms against 4.0-6.8 ms at 1024^2 and 52-65 ms against 88-110 ms at 4096^2, in
-     * alternation (one chain at a time: 5.3 ms at 1024^2). With four chains the passes are bound by the
-     * instructions per cell, not by memory: bands of rows sized to stay in the 2 MiB L2, each band's two passes back
-     * to back, were no faster, nor was arithmetic on the code in place of the start table. Before the raster, seven
-     * row-pass ideas for the separable kernel were measured and dropped (transposed cache-blocked sweeps, runs of
-     * equal vertical distance, column strips with seed summaries, rows first, sign-mask minimum, eight rows at once,
-     * a scratch forward sweep).
+     * <p>DESIGN NOTE: a sweep is a chain of dependent min-plus steps, so the row pass runs the four rows of a block
+     * side by side (four independent chains). This replaced a two-pass raster scan (Rosenfeld and Pfaltz, four rows
+     * skewed by a column, bands with virtual rows from the other bands' first and last seeds), which had beaten the
+     * separable kernel while the column pass still wrote and read its vertical distances through the output: with
+     * the column pass from seed runs, 4.0-4.3 against 4.6 ms at 1024^2 and 60-62 against 73 ms at 4096^2
+     * (stand-alone medians of 60 and 20, sequential, office maps, in alternation).
      *
      * @param codes cell codes, row-major; not modified
      * @param rows  number of rows
@@ -817,265 +810,77 @@ public final class DistanceKernels {
     public static void manhattan(byte[] codes, int rows, int cols, boolean[] seed, int[] out, ForkJoinPool pool) {
         // "far" exceeds every real L1 distance (at most rows + cols - 2) and far + 1 cannot overflow
         final int far = rows + cols;
-        int[] start = startValues(seed, far);
-        int[] farRow = new int[cols];
-        java.util.Arrays.fill(farRow, far);
-        int bands = pool == null ? 1 : Math.min(4 * pool.getParallelism(), rows / MIN_BAND_ROWS);
-        if (bands <= 1) {
-            manhattanBand(codes, cols, start, out, 0, rows, farRow, farRow, far);
-        } else {
-            int[] tops = new int[bands + 1];
-            for (int b = 0; b <= bands; b++) {
-                tops[b] = (int) ((long) rows * b / bands);
-            }
-            // per band and column, the first and the last seed row in the band (MAX_VALUE and -1 for none)
-            int[][] first = new int[bands][cols];
-            int[][] last = new int[bands][cols];
-            Bands.run(pool, bands, 1, (b0, b1) -> {
-                for (int b = b0; b < b1; b++) {
-                    seedRows(codes, cols, seed, tops[b], tops[b + 1], first[b], last[b]);
+        boolean seeded = columnsThenRows(codes, rows, cols, seed, far, pool, unseeded -> {
+            int[][] forward = new int[BLOCK][cols];
+            return (vertical, top, count) -> {
+                if (count == BLOCK) {
+                    manhattanRows4(vertical, forward, out, top * cols, cols, far);
+                } else {
+                    for (int i = 0; i < count; i++) {
+                        manhattanRow(vertical[i], forward[0], out, (top + i) * cols, cols, far);
+                    }
                 }
-            });
-            int[][] above = new int[bands][];
-            int[][] below = new int[bands][];
-            above[0] = farRow;
-            below[bands - 1] = farRow;
-            int[] lastAbove = new int[cols];
-            java.util.Arrays.fill(lastAbove, -1);
-            for (int b = 1; b < bands; b++) {
-                int edge = tops[b] - 1;
-                above[b] = new int[cols];
-                for (int c = 0; c < cols; c++) {
-                    lastAbove[c] = Math.max(lastAbove[c], last[b - 1][c]);
-                    above[b][c] = lastAbove[c] < 0 ? far : edge - lastAbove[c];
-                }
-                manhattanRow(above[b], cols, far);
-            }
-            int[] firstBelow = new int[cols];
-            java.util.Arrays.fill(firstBelow, Integer.MAX_VALUE);
-            for (int b = bands - 2; b >= 0; b--) {
-                int edge = tops[b + 1];
-                below[b] = new int[cols];
-                for (int c = 0; c < cols; c++) {
-                    firstBelow[c] = Math.min(firstBelow[c], first[b + 1][c]);
-                    below[b][c] = firstBelow[c] == Integer.MAX_VALUE ? far : firstBelow[c] - edge;
-                }
-                manhattanRow(below[b], cols, far);
-            }
-            Bands.run(pool, bands, 1, (b0, b1) -> {
-                for (int b = b0; b < b1; b++) {
-                    manhattanBand(codes, cols, start, out, tops[b], tops[b + 1], above[b], below[b], far);
-                }
-            });
-        }
-        // with a seed anywhere every distance is below far
-        if (out[0] >= far) {
+            };
+        });
+        if (!seeded) {
             java.util.Arrays.fill(out, NO_SEED);
         }
     }
 
-    /**
-     * The first and the last seed row of every column in rows {@code [r0, r1)}: {@code first[c]} (MAX_VALUE if
-     * none) and {@code last[c]} (-1 if none); {@code seed[code]} marks a seed.
-     * DESIGN NOTE: eight cells are tested at once ({@link SeedWords}) and only words with a seed are looked at
-     * cell by cell: 0.85 ms against 1.3 ms for a test of every cell and 3.4 ms for a branch-free max/min update
-     * of every cell, at 1024^2 (stand-alone, office map, medians of 60).
-     */
-    private static void seedRows(byte[] codes, int cols, boolean[] seed, int r0, int r1, int[] first, int[] last) {
-        java.util.Arrays.fill(first, Integer.MAX_VALUE);
-        java.util.Arrays.fill(last, -1);
-        SeedWords words = SeedWords.of(seed);
-        for (int r = r0; r < r1; r++) {
-            int offset = r * cols;
-            int c = 0;
-            for (; c + 8 <= cols; c += 8) {
-                if (words.anySeed(codes, offset + c)) {
-                    for (int k = c; k < c + 8; k++) {
-                        markSeed(codes, seed, offset, k, r, first, last);
-                    }
-                }
-            }
-            for (; c < cols; c++) {
-                markSeed(codes, seed, offset, c, r, first, last);
-            }
-        }
-    }
-
-    private static void markSeed(byte[] codes, boolean[] seed, int offset, int c, int r, int[] first, int[] last) {
-        if (seed[codes[offset + c] & 0xFF]) {
-            last[c] = r;
-            if (first[c] == Integer.MAX_VALUE) {
-                first[c] = r;
-            }
-        }
-    }
-
-    /** The L1 distance along one row from per-cell heights: {@code min_s |u - s| + h(s)}, in place. */
-    private static void manhattanRow(int[] h, int cols, int far) {
+    /** The L1 row pass of one row: {@code min_s |u - s| + h(s)}, a sweep forward into a scratch and one back. */
+    private static void manhattanRow(int[] h, int[] forward, int[] out, int oo, int cols, int far) {
         int f = far;
-        for (int c = 0; c < cols; c++) {
-            f = Math.min(h[c], f + 1);
-            h[c] = f;
+        for (int u = 0; u < cols; u++) {
+            f = Math.min(h[u], f + 1);
+            forward[u] = f;
         }
-        f = far;
-        for (int c = cols - 1; c >= 0; c--) {
-            f = Math.min(h[c], f + 1);
-            h[c] = f;
-        }
-    }
-
-    /**
-     * Both raster passes over rows {@code [r0, r1)}, with {@code up} the distances of the row above (exact, or far
-     * where unknown) and {@code down} those of the row below.
-     */
-    private static void manhattanBand(byte[] codes, int cols, int[] start, int[] out, int r0, int r1, int[] up,
-            int[] down, int far) {
-        int r = r0;
-        for (; r + 4 <= r1; r += 4) {
-            forward4(codes, start, out, r * cols, cols, r == r0 ? up : out, r == r0 ? 0 : (r - 1) * cols, far);
-        }
-        for (; r < r1; r++) {
-            int[] above = r == r0 ? up : out;
-            int ao = r == r0 ? 0 : (r - 1) * cols;
-            int offset = r * cols;
-            int f = far;
-            for (int c = 0; c < cols; c++) {
-                f = Math.min(start[codes[offset + c] & 0xFF], Math.min(above[ao + c], f) + 1);
-                out[offset + c] = f;
-            }
-        }
-        r = r1 - 1;
-        for (; r - 4 >= r0 - 1; r -= 4) {
-            backward4(out, r * cols, cols, r == r1 - 1 ? down : out, r == r1 - 1 ? 0 : (r + 1) * cols, far);
-        }
-        for (; r >= r0; r--) {
-            int[] under = r == r1 - 1 ? down : out;
-            int uo = r == r1 - 1 ? 0 : (r + 1) * cols;
-            int offset = r * cols;
-            int f = far;
-            for (int c = cols - 1; c >= 0; c--) {
-                f = Math.min(out[offset + c], Math.min(under[uo + c], f) + 1);
-                out[offset + c] = f;
-            }
+        int b = far;
+        for (int u = cols - 1; u >= 0; u--) {
+            b = Math.min(forward[u], b + 1);
+            out[oo + u] = b;
         }
     }
 
-    /**
-     * The top-down pass of four rows from {@code o0}: step t does column t of the first row, t - 1 of the second,
-     * t - 2 and t - 3 of the others; {@code up[uo ..]} is the row above.
-     */
-    private static void forward4(byte[] codes, int[] start, int[] out, int o0, int cols, int[] up, int uo,
-            int far) {
-        int o1 = o0 + cols;
+    /** {@link #manhattanRow} on four consecutive rows at once (four independent chains). */
+    private static void manhattanRows4(int[][] h, int[][] forward, int[] out, int oo, int cols, int far) {
+        int[] h0 = h[0];
+        int[] h1 = h[1];
+        int[] h2 = h[2];
+        int[] h3 = h[3];
+        int[] f0 = forward[0];
+        int[] f1 = forward[1];
+        int[] f2 = forward[2];
+        int[] f3 = forward[3];
+        int a0 = far;
+        int a1 = far;
+        int a2 = far;
+        int a3 = far;
+        for (int u = 0; u < cols; u++) {
+            a0 = Math.min(h0[u], a0 + 1);
+            a1 = Math.min(h1[u], a1 + 1);
+            a2 = Math.min(h2[u], a2 + 1);
+            a3 = Math.min(h3[u], a3 + 1);
+            f0[u] = a0;
+            f1[u] = a1;
+            f2[u] = a2;
+            f3[u] = a3;
+        }
+        a0 = far;
+        a1 = far;
+        a2 = far;
+        a3 = far;
+        int o1 = oo + cols;
         int o2 = o1 + cols;
         int o3 = o2 + cols;
-        int f0 = far;
-        int f1 = far;
-        int f2 = far;
-        int f3 = far;
-        int main = Math.max(3, cols);
-        for (int t = 0; t < cols + 3; t++) {
-            if (t == 3) {
-                // every row has a column at this step until t == cols
-                for (; t < main; t++) {
-                    int n0 = Math.min(start[codes[o0 + t] & 0xFF], Math.min(up[uo + t], f0) + 1);
-                    int n1 = Math.min(start[codes[o1 + t - 1] & 0xFF], Math.min(f0, f1) + 1);
-                    int n2 = Math.min(start[codes[o2 + t - 2] & 0xFF], Math.min(f1, f2) + 1);
-                    int n3 = Math.min(start[codes[o3 + t - 3] & 0xFF], Math.min(f2, f3) + 1);
-                    out[o0 + t] = n0;
-                    out[o1 + t - 1] = n1;
-                    out[o2 + t - 2] = n2;
-                    out[o3 + t - 3] = n3;
-                    f0 = n0;
-                    f1 = n1;
-                    f2 = n2;
-                    f3 = n3;
-                }
-            }
-            int n0 = f0;
-            int n1 = f1;
-            int n2 = f2;
-            int n3 = f3;
-            if (t < cols) {
-                n0 = Math.min(start[codes[o0 + t] & 0xFF], Math.min(up[uo + t], f0) + 1);
-                out[o0 + t] = n0;
-            }
-            if (t >= 1 && t - 1 < cols) {
-                n1 = Math.min(start[codes[o1 + t - 1] & 0xFF], Math.min(f0, f1) + 1);
-                out[o1 + t - 1] = n1;
-            }
-            if (t >= 2 && t - 2 < cols) {
-                n2 = Math.min(start[codes[o2 + t - 2] & 0xFF], Math.min(f1, f2) + 1);
-                out[o2 + t - 2] = n2;
-            }
-            if (t >= 3 && t - 3 < cols) {
-                n3 = Math.min(start[codes[o3 + t - 3] & 0xFF], Math.min(f2, f3) + 1);
-                out[o3 + t - 3] = n3;
-            }
-            f0 = n0;
-            f1 = n1;
-            f2 = n2;
-            f3 = n3;
-        }
-    }
-
-    /**
-     * The bottom-up pass of four rows from {@code o0} upwards, as {@link #forward4} from the right: step t does
-     * column {@code cols - 1 - t} of the first row; {@code down[do0 ..]} is the row below.
-     */
-    private static void backward4(int[] out, int o0, int cols, int[] down, int do0, int far) {
-        int o1 = o0 - cols;
-        int o2 = o1 - cols;
-        int o3 = o2 - cols;
-        int f0 = far;
-        int f1 = far;
-        int f2 = far;
-        int f3 = far;
-        int last = cols - 1;
-        int main = Math.max(3, cols);
-        for (int t = 0; t < cols + 3; t++) {
-            if (t == 3) {
-                for (; t < main; t++) {
-                    int c = last - t;
-                    int n0 = Math.min(out[o0 + c], Math.min(down[do0 + c], f0) + 1);
-                    int n1 = Math.min(out[o1 + c + 1], Math.min(f0, f1) + 1);
-                    int n2 = Math.min(out[o2 + c + 2], Math.min(f1, f2) + 1);
-                    int n3 = Math.min(out[o3 + c + 3], Math.min(f2, f3) + 1);
-                    out[o0 + c] = n0;
-                    out[o1 + c + 1] = n1;
-                    out[o2 + c + 2] = n2;
-                    out[o3 + c + 3] = n3;
-                    f0 = n0;
-                    f1 = n1;
-                    f2 = n2;
-                    f3 = n3;
-                }
-            }
-            int n0 = f0;
-            int n1 = f1;
-            int n2 = f2;
-            int n3 = f3;
-            int c = last - t;
-            if (t < cols) {
-                n0 = Math.min(out[o0 + c], Math.min(down[do0 + c], f0) + 1);
-                out[o0 + c] = n0;
-            }
-            if (t >= 1 && t - 1 < cols) {
-                n1 = Math.min(out[o1 + c + 1], Math.min(f0, f1) + 1);
-                out[o1 + c + 1] = n1;
-            }
-            if (t >= 2 && t - 2 < cols) {
-                n2 = Math.min(out[o2 + c + 2], Math.min(f1, f2) + 1);
-                out[o2 + c + 2] = n2;
-            }
-            if (t >= 3 && t - 3 < cols) {
-                n3 = Math.min(out[o3 + c + 3], Math.min(f2, f3) + 1);
-                out[o3 + c + 3] = n3;
-            }
-            f0 = n0;
-            f1 = n1;
-            f2 = n2;
-            f3 = n3;
+        for (int u = cols - 1; u >= 0; u--) {
+            a0 = Math.min(f0[u], a0 + 1);
+            a1 = Math.min(f1[u], a1 + 1);
+            a2 = Math.min(f2[u], a2 + 1);
+            a3 = Math.min(f3[u], a3 + 1);
+            out[oo + u] = a0;
+            out[o1 + u] = a1;
+            out[o2 + u] = a2;
+            out[o3 + u] = a3;
         }
     }
 
