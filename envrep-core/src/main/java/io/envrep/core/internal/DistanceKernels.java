@@ -99,19 +99,18 @@ public final class DistanceKernels {
             ForkJoinPool pool) {
         final int none = rows;
         if (features == null) {
-            int[] index = new int[cols];
-            for (int i = 0; i < cols; i++) {
-                index[i] = i;
-            }
-            boolean seeded = columnsThenRows(codes, rows, cols, seed, none, pool, unseeded -> {
+            int[] index = indices(cols);
+            int unseededSet = columnsThenRows(codes, rows, cols, new boolean[][] {seed}, none, pool, unseeded -> {
                 RunScratch scratch = new RunScratch(cols, index);
+                int[] row = new int[cols];
                 return (vertical, top, count) -> {
                     for (int i = 0; i < count; i++) {
-                        euclideanRowByRuns(vertical[i], out, (top + i) * cols, cols, none, unseeded, scratch);
+                        euclideanRowByRuns(vertical[0][i], row, cols, none, unseeded[0], scratch);
+                        System.arraycopy(row, 0, out, (top + i) * cols, cols);
                     }
                 };
             });
-            if (!seeded) {
+            if (unseededSet >= 0) {
                 java.util.Arrays.fill(out, NO_SEED);
             }
             return;
@@ -141,6 +140,56 @@ public final class DistanceKernels {
         }
         Bands.run(pool, rows, Math.max(1, ROW_BAND_CELLS / cols),
                 (r0, r1) -> euclideanRows(codes, rows, cols, seed, out, features, r0, r1));
+    }
+
+    /**
+     * The exact signed squared Euclidean distance of cell centres in one pass: for every cell the squared distance
+     * to the nearest {@code outside} seed minus the squared distance to the nearest {@code inside} seed, in squared
+     * cells ({@link #squaredEuclidean} of each, subtracted). For complementary seed sets (obstacles and the rest)
+     * each term is 0 on its own seeds, so the value is {@code +d^2} off the obstacles and {@code -d^2} on them.
+     * Both column passes and both row passes run on the same rows while they are in cache, and the output is
+     * written once, with no second field. With a pool, bands of rows run on it, with the same integers as
+     * sequentially.
+     *
+     * @param codes   cell codes, row-major; not modified
+     * @param rows    number of rows
+     * @param cols    number of columns
+     * @param outside 256 flags of the first seed set, indexed by unsigned code; not modified
+     * @param inside  256 flags of the second seed set; not modified
+     * @param out     the differences; modified (overwritten) unless a set has no seed
+     * @param pool    the pool to run bands in, or null to run sequentially
+     * @return -1 if {@code out} was written; 0 if no cell is an {@code outside} seed, 1 if none is an
+     *         {@code inside} seed (then {@code out} is left as it was)
+     */
+    public static int signedSquaredEuclidean(byte[] codes, int rows, int cols, boolean[] outside, boolean[] inside,
+            int[] out, ForkJoinPool pool) {
+        requireEuclideanFits(rows, cols);
+        final int none = rows;
+        int[] index = indices(cols);
+        return columnsThenRows(codes, rows, cols, new boolean[][] {outside, inside}, none, pool, unseeded -> {
+            RunScratch scratch = new RunScratch(cols, index);
+            int[] plus = new int[cols];
+            int[] minus = new int[cols];
+            return (vertical, top, count) -> {
+                for (int i = 0; i < count; i++) {
+                    euclideanRowByRuns(vertical[0][i], plus, cols, none, unseeded[0], scratch);
+                    euclideanRowByRuns(vertical[1][i], minus, cols, none, unseeded[1], scratch);
+                    for (int u = 0; u < cols; u++) {
+                        plus[u] -= minus[u];
+                    }
+                    System.arraycopy(plus, 0, out, (top + i) * cols, cols);
+                }
+            };
+        });
+    }
+
+    /** {@code 0, 1, ..., n - 1}. */
+    private static int[] indices(int n) {
+        int[] index = new int[n];
+        for (int i = 0; i < n; i++) {
+            index[i] = i;
+        }
+        return index;
     }
 
     /**
@@ -222,17 +271,18 @@ public final class DistanceKernels {
         /**
          * A worker.
          *
-         * @param unseeded whether some column has no seed at all (its vertical distance is "none" in every row)
+         * @param unseeded per seed set, whether some column has no seed of it at all (its vertical distance is
+         *                 "none" in every row)
          */
-        RowWorker worker(boolean unseeded);
+        RowWorker worker(boolean[] unseeded);
     }
 
     /** Finishes rows whose vertical distances are known. */
     @FunctionalInterface
     private interface RowWorker {
         /** Rows {@code top .. top + count - 1}, {@code count <= BLOCK}; row {@code top + i}'s vertical distances
-         * are {@code vertical[i]}. */
-        void rows(int[][] vertical, int top, int count);
+         * to seed set k are {@code vertical[k][i]}. */
+        void rows(int[][][] vertical, int top, int count);
     }
 
     /**
@@ -306,7 +356,8 @@ public final class DistanceKernels {
 
     /**
      * The column pass (vertical distance to the nearest seed of the same column, {@code none} for a column without
-     * seed) fused with a row pass, which gets the rows {@link #BLOCK} at a time top down.
+     * seed) of one or more seed sets, fused with a row pass, which gets the rows {@link #BLOCK} at a time top down
+     * with every set's distances.
      *
      * <p>DESIGN NOTE: the vertical distance is {@code min(r - P, max(S - r, 0))}, P the last seed row above the
      * run of non-seeds r is in and S the first seed row at or below r, and P and S change only where a run of
@@ -321,99 +372,122 @@ public final class DistanceKernels {
      * per column the last seed above each band and the first seed below it come from the bands' first and last
      * seed rows, so every cell gets the same integer as sequentially.
      *
-     * @return false if the grid has no seed (nothing is written then; the caller fills "no seed")
+     * @param seeds the seed sets, each 256 flags indexed by unsigned code; the worker gets each set's distances
+     * @return -1 if every set has a seed; else the first set without any (nothing is written then)
      */
-    private static boolean columnsThenRows(byte[] codes, int rows, int cols, boolean[] seed, int none,
+    private static int columnsThenRows(byte[] codes, int rows, int cols, boolean[][] seeds, int none,
             ForkJoinPool pool, RowPass pass) {
+        int sets = seeds.length;
         int bands = pool == null ? 1 : Math.max(1, Math.min(4 * pool.getParallelism(), rows / MIN_BAND_ROWS));
         int[] tops = new int[bands + 1];
         for (int b = 0; b <= bands; b++) {
             tops[b] = (int) ((long) rows * b / bands);
         }
-        SeedRuns[] runs = new SeedRuns[bands];
+        SeedRuns[][] runs = new SeedRuns[bands][sets];
         Bands.run(pool, bands, 1, (b0, b1) -> {
             for (int b = b0; b < b1; b++) {
-                runs[b] = new SeedRuns(codes, cols, seed, tops[b], tops[b + 1]);
+                for (int k = 0; k < sets; k++) {
+                    runs[b][k] = new SeedRuns(codes, cols, seeds[k], tops[b], tops[b + 1]);
+                }
             }
         });
-        // above[b][c]: the last seed row above band b (-none if none); below[b][c]: the first seed row under it
-        // (rows + none if none, so that S - r > none)
-        int[][] above = new int[bands][cols];
-        int[][] below = new int[bands][cols];
-        java.util.Arrays.fill(above[0], -none);
-        for (int b = 1; b < bands; b++) {
-            int[] last = runs[b - 1].last;
+        // above[b][k][c]: the last seed row of set k above band b (-none if none); below[b][k][c]: the first seed
+        // row under it (rows + none if none, so that S - r > none)
+        int[][][] above = new int[bands][sets][cols];
+        int[][][] below = new int[bands][sets][cols];
+        boolean[] unseeded = new boolean[sets];
+        for (int k = 0; k < sets; k++) {
+            java.util.Arrays.fill(above[0][k], -none);
+            for (int b = 1; b < bands; b++) {
+                int[] last = runs[b - 1][k].last;
+                for (int c = 0; c < cols; c++) {
+                    above[b][k][c] = last[c] >= 0 ? last[c] : above[b - 1][k][c];
+                }
+            }
+            java.util.Arrays.fill(below[bands - 1][k], rows + none);
+            for (int b = bands - 2; b >= 0; b--) {
+                int[] first = runs[b + 1][k].first;
+                for (int c = 0; c < cols; c++) {
+                    below[b][k][c] = first[c] >= 0 ? first[c] : below[b + 1][k][c];
+                }
+            }
+            boolean seeded = false;
+            int[] lastBand = runs[bands - 1][k].last;
             for (int c = 0; c < cols; c++) {
-                above[b][c] = last[c] >= 0 ? last[c] : above[b - 1][c];
+                boolean has = lastBand[c] >= 0 || above[bands - 1][k][c] >= 0;
+                seeded |= has;
+                unseeded[k] |= !has;
+            }
+            if (!seeded) {
+                return k;
             }
         }
-        java.util.Arrays.fill(below[bands - 1], rows + none);
-        for (int b = bands - 2; b >= 0; b--) {
-            int[] first = runs[b + 1].first;
-            for (int c = 0; c < cols; c++) {
-                below[b][c] = first[c] >= 0 ? first[c] : below[b + 1][c];
-            }
-        }
-        boolean seeded = false;
-        boolean unseeded = false;
-        int[] lastBand = runs[bands - 1].last;
-        for (int c = 0; c < cols; c++) {
-            boolean has = lastBand[c] >= 0 || above[bands - 1][c] >= 0;
-            seeded |= has;
-            unseeded |= !has;
-        }
-        if (!seeded) {
-            return false;
-        }
-        boolean someUnseeded = unseeded;
         Bands.run(pool, bands, 1, (b0, b1) -> {
             for (int b = b0; b < b1; b++) {
-                verticalRows(runs[b], cols, none, above[b], below[b], pass.worker(someUnseeded));
+                verticalRows(runs[b], cols, none, above[b], below[b], pass.worker(unseeded));
             }
         });
-        return true;
+        return -1;
     }
 
     /**
-     * The vertical distances of one band's rows from its seed runs, {@link #BLOCK} rows at a time top down, each
-     * block handed to the worker.
+     * The vertical distances of one band's rows from its seed runs (one per seed set), {@link #BLOCK} rows at a
+     * time top down, each block handed to the worker.
      *
-     * @param above per column the last seed row above the band ({@code -none} if none); not modified
-     * @param below per column the first seed row under the band ({@code rows + none} if none); not modified
+     * @param above per set and column the last seed row above the band ({@code -none} if none); not modified
+     * @param below per set and column the first seed row under the band ({@code rows + none} if none); not
+     *              modified
      */
-    private static void verticalRows(SeedRuns runs, int cols, int none, int[] above, int[] below,
+    private static void verticalRows(SeedRuns[] runs, int cols, int none, int[][] above, int[][] below,
             RowWorker worker) {
-        int[] lastSeed = above.clone();
-        int[] nextSeed = new int[cols];
-        for (int c = 0; c < cols; c++) {
-            nextSeed[c] = runs.first[c] >= 0 ? runs.first[c] : below[c];
+        int sets = runs.length;
+        int top0 = runs[0].top;
+        int end = runs[0].end;
+        int[][] lastSeed = new int[sets][];
+        int[][] nextSeed = new int[sets][cols];
+        int[] e = new int[sets];
+        for (int k = 0; k < sets; k++) {
+            lastSeed[k] = above[k].clone();
+            for (int c = 0; c < cols; c++) {
+                nextSeed[k][c] = runs[k].first[c] >= 0 ? runs[k].first[c] : below[k][c];
+            }
+            e[k] = runs[k].count - 3;
         }
-        int[] events = runs.events;
-        int e = runs.count - 3;
-        int[][] vertical = new int[BLOCK][cols];
-        for (int top = runs.top; top < runs.end; top += BLOCK) {
-            int count = Math.min(BLOCK, runs.end - top);
+        int[][][] vertical = new int[sets][BLOCK][cols];
+        for (int top = top0; top < end; top += BLOCK) {
+            int count = Math.min(BLOCK, end - top);
             for (int i = 0; i < count; i++) {
                 int r = top + i;
-                for (; e >= 0 && events[e] == r; e -= 3) {
-                    int c = events[e + 1];
-                    int next = events[e + 2];
-                    lastSeed[c] = r - 1;
-                    nextSeed[c] = next >= 0 ? next : below[c];
-                }
-                // min(r - last, max(next - r, 0), none) with masks, into a row of its own: C2 on JDK 17
-                // vectorises that, not Math.min nor a store at an offset (the operands are below 2^30, so the
-                // differences do not overflow)
-                int[] row = vertical[i];
-                for (int c = 0; c < cols; c++) {
-                    int down = nextSeed[c] - r;
-                    down &= ~(down >> 31);
-                    int d = r - lastSeed[c] - down;
-                    int g = down + (d & (d >> 31)) - none;
-                    row[c] = none + (g & (g >> 31));
+                for (int k = 0; k < sets; k++) {
+                    int[] events = runs[k].events;
+                    int[] last = lastSeed[k];
+                    int[] next = nextSeed[k];
+                    int j = e[k];
+                    for (; j >= 0 && events[j] == r; j -= 3) {
+                        int c = events[j + 1];
+                        last[c] = r - 1;
+                        next[c] = events[j + 2] >= 0 ? events[j + 2] : below[k][c];
+                    }
+                    e[k] = j;
+                    verticalRow(last, next, r, none, vertical[k][i], cols);
                 }
             }
             worker.rows(vertical, top, count);
+        }
+    }
+
+    /**
+     * One row's vertical distances {@code min(r - last, max(next - r, 0), none)}, with masks and into a row of its
+     * own: C2 on JDK 17 vectorises that, not {@code Math.min} nor a store at an offset (the operands are below
+     * 2^30, so the differences do not overflow).
+     */
+    private static void verticalRow(int[] lastSeed, int[] nextSeed, int r, int none, int[] row, int cols) {
+        for (int c = 0; c < cols; c++) {
+            int down = nextSeed[c] - r;
+            down &= ~(down >> 31);
+            int d = r - lastSeed[c] - down;
+            int g = down + (d & (d >> 31)) - none;
+            row[c] = none + (g & (g >> 31));
         }
     }
 
@@ -423,14 +497,12 @@ public final class DistanceKernels {
         final int[] site;
         final int[] start;
         final int[] index;
-        final int[] row;
 
         RunScratch(int cols, int[] index) {
             sites = new int[cols];
             site = new int[cols];
             start = new int[cols + 1];
             this.index = index;
-            row = new int[cols];
         }
     }
 
@@ -442,7 +514,7 @@ public final class DistanceKernels {
      * it (equal step, lower height). So {@code d(u) = min(g(u)^2, E(u))} where E is the lower envelope of the
      * parabolas at one cell per boundary (the side with the smaller g): Meijster's scan over about 1.4-5.4 % of the
      * cells instead of all, then a branch-free fill {@code min(g(u)^2, (u - s)^2 + g(s)^2)} per envelope interval.
-     * The fill writes a scratch row copied into the output, with u from an array of indices and the minimum by
+     * The fill writes a row of its own (copied into the output by the caller), with u from an array of indices and the minimum by
      * masks: C2 on JDK 17 vectorises that loop, but not one with {@code Math.min}, the loop index in the
      * arithmetic, or arrays read or written at different offsets (the table of squares and the output row this
      * replaced; about 1.5 against 0.6 ns a cell stand-alone). Scratch JMH on a loaded machine, office maps, sequential: the whole transform
@@ -453,16 +525,15 @@ public final class DistanceKernels {
      * scalar loop was not faster (8.2-8.7 ms against 7.3-7.7 ms fastest samples at 1024^2, in alternation).
      *
      * @param g        vertical distances of the row; not modified
-     * @param out      receives the squared distances at {@code oo}
+     * @param row      receives the squared distances
      * @param unseeded whether some column has no seed (g is none there: no own term, no site)
      */
-    private static void euclideanRowByRuns(int[] g, int[] out, int oo, int cols, int none, boolean unseeded,
+    private static void euclideanRowByRuns(int[] g, int[] row, int cols, int none, boolean unseeded,
             RunScratch scratch) {
         int[] sites = scratch.sites;
         int[] site = scratch.site;
         int[] start = scratch.start;
         int[] index = scratch.index;
-        int[] row = scratch.row;
         int n = 0;
         int prev = g[0];
         for (int u = 1; u < cols; u++) {
@@ -510,8 +581,7 @@ public final class DistanceKernels {
         }
         if (k < 0) {
             // a single run, of a column distance (all columns without seed is excluded by the caller)
-            int own = g[0] * g[0];
-            java.util.Arrays.fill(out, oo, oo + cols, own);
+            java.util.Arrays.fill(row, 0, cols, g[0] * g[0]);
             return;
         }
         start[k + 1] = cols;
@@ -540,7 +610,6 @@ public final class DistanceKernels {
                 }
             }
         }
-        System.arraycopy(row, 0, out, oo, cols);
     }
 
     /** The row pass of one or two adjacent rows ({@code lower == upper} for one). */
@@ -810,19 +879,19 @@ public final class DistanceKernels {
     public static void manhattan(byte[] codes, int rows, int cols, boolean[] seed, int[] out, ForkJoinPool pool) {
         // "far" exceeds every real L1 distance (at most rows + cols - 2) and far + 1 cannot overflow
         final int far = rows + cols;
-        boolean seeded = columnsThenRows(codes, rows, cols, seed, far, pool, unseeded -> {
+        int unseededSet = columnsThenRows(codes, rows, cols, new boolean[][] {seed}, far, pool, unseeded -> {
             int[][] forward = new int[BLOCK][cols];
             return (vertical, top, count) -> {
                 if (count == BLOCK) {
-                    manhattanRows4(vertical, forward, out, top * cols, cols, far);
+                    manhattanRows4(vertical[0], forward, out, top * cols, cols, far);
                 } else {
                     for (int i = 0; i < count; i++) {
-                        manhattanRow(vertical[i], forward[0], out, (top + i) * cols, cols, far);
+                        manhattanRow(vertical[0][i], forward[0], out, (top + i) * cols, cols, far);
                     }
                 }
             };
         });
-        if (!seeded) {
+        if (unseededSet >= 0) {
             java.util.Arrays.fill(out, NO_SEED);
         }
     }

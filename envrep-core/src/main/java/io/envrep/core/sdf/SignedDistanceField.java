@@ -97,6 +97,15 @@ public final class SignedDistanceField {
         ForkJoinPool pool = options.parallelism().pool().orElse(null);
         // Outside: distance from non-obstacle cells to the obstacles; inside: from obstacles to non-obstacles.
         int[] out = new int[g.cellCount()];
+        if (convention == SdfConvention.CENTER && options.metric() == DistanceMetric.EUCLIDEAN) {
+            // both transforms row by row in one pass, no second field
+            int unseeded = DistanceKernels.signedSquaredEuclidean(codes, g.rows(), g.cols(), obstacle, free, out,
+                    pool);
+            if (unseeded >= 0) {
+                java.util.Arrays.fill(out, unseeded == 0 ? PLUS_INFINITY : MINUS_INFINITY);
+            }
+            return new SignedDistanceField(g, options.metric(), convention, out);
+        }
         int[] in = new int[g.cellCount()];
         if (convention == SdfConvention.BOUNDARY) {
             DistanceKernels.requireBorderFits(g.rows(), g.cols());

@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import io.envrep.core.grid.CellState;
 import io.envrep.core.grid.GridGeometry;
 import io.envrep.core.grid.OccupancyGrid;
+import io.envrep.core.sdf.SignedDistanceField;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Random;
@@ -80,6 +81,55 @@ class BandedTransformTest {
                 }
             }
         }
+    }
+
+    /**
+     * The CENTER SDF's one-pass kernel (both transforms row by row, one field) against brute force on both sides:
+     * {@code +d} to the nearest obstacle off the obstacles, {@code -d} to the nearest non-obstacle on them,
+     * sequentially and in bands, with both unknown-cell rules.
+     */
+    @Test
+    void centerSdf_sequentialAndInBandsOfRows_equalsBruteForceOnBothSides() {
+        for (UnknownCells unknown : UnknownCells.values()) {
+            DistanceTransform.Options sequential = DistanceTransform.Options.DEFAULT.withUnknownCells(unknown);
+            DistanceTransform.Options banded = sequential.withParallelism(Parallelism.of(pool));
+            for (OccupancyGrid grid : tallGrids()) {
+                SignedDistanceField a = SignedDistanceField.compute(grid, sequential);
+                SignedDistanceField b = SignedDistanceField.compute(grid, banded);
+                GridGeometry g = grid.geometry();
+                for (int r = 0; r < g.rows(); r++) {
+                    for (int c = 0; c < g.cols(); c++) {
+                        double expected = bruteForceSignedCells(grid, unknown, r, c);
+                        String where = unknown + " " + grid + " at (" + r + ", " + c + ")";
+                        assertEquals(expected, a.signedDistanceCells(r, c), "sequential " + where);
+                        assertEquals(expected, b.signedDistanceCells(r, c), "banded " + where);
+                    }
+                }
+            }
+        }
+    }
+
+    /** + the distance to the nearest obstacle centre, or − that to the nearest non-obstacle; ±infinity if none. */
+    private static double bruteForceSignedCells(OccupancyGrid grid, UnknownCells unknown, int row, int col) {
+        boolean inside = isObstacle(grid, unknown, row, col);
+        GridGeometry g = grid.geometry();
+        long best = Long.MAX_VALUE;
+        for (int r = 0; r < g.rows(); r++) {
+            for (int c = 0; c < g.cols(); c++) {
+                if (isObstacle(grid, unknown, r, c) != inside) {
+                    long dr = r - row;
+                    long dc = c - col;
+                    best = Math.min(best, dr * dr + dc * dc);
+                }
+            }
+        }
+        double d = best == Long.MAX_VALUE ? Double.POSITIVE_INFINITY : Math.sqrt(best);
+        return inside ? -d : d;
+    }
+
+    private static boolean isObstacle(OccupancyGrid grid, UnknownCells unknown, int r, int c) {
+        CellState s = grid.state(r, c);
+        return s == CellState.OCCUPIED || (s == CellState.UNKNOWN && unknown == UnknownCells.OCCUPIED);
     }
 
     /**
