@@ -100,12 +100,12 @@ public final class DistanceKernels {
         final int none = rows;
         if (features == null) {
             int[] index = indices(cols);
-            int unseededSet = columnsThenRows(codes, rows, cols, new boolean[][] {seed}, none, pool, unseeded -> {
+            int unseededSet = columnsThenRows(codes, rows, cols, new boolean[][] {seed}, none, pool, () -> {
                 RunScratch scratch = new RunScratch(cols, index);
                 int[] row = new int[cols];
                 return (vertical, top, count) -> {
                     for (int i = 0; i < count; i++) {
-                        euclideanRowByRuns(vertical[0][i], row, cols, none, unseeded[0], scratch);
+                        euclideanRowByRuns(vertical[0][i], row, cols, none, scratch);
                         System.arraycopy(row, 0, out, (top + i) * cols, cols);
                     }
                 };
@@ -166,14 +166,14 @@ public final class DistanceKernels {
         requireEuclideanFits(rows, cols);
         final int none = rows;
         int[] index = indices(cols);
-        return columnsThenRows(codes, rows, cols, new boolean[][] {outside, inside}, none, pool, unseeded -> {
+        return columnsThenRows(codes, rows, cols, new boolean[][] {outside, inside}, none, pool, () -> {
             RunScratch scratch = new RunScratch(cols, index);
             int[] plus = new int[cols];
             int[] minus = new int[cols];
             return (vertical, top, count) -> {
                 for (int i = 0; i < count; i++) {
-                    euclideanRowByRuns(vertical[0][i], plus, cols, none, unseeded[0], scratch);
-                    euclideanRowByRuns(vertical[1][i], minus, cols, none, unseeded[1], scratch);
+                    euclideanRowByRuns(vertical[0][i], plus, cols, none, scratch);
+                    euclideanRowByRuns(vertical[1][i], minus, cols, none, scratch);
                     for (int u = 0; u < cols; u++) {
                         plus[u] -= minus[u];
                     }
@@ -268,13 +268,8 @@ public final class DistanceKernels {
     /** The row pass of {@link #columnsThenRows}: makes one worker, with its own scratch, per band of rows. */
     @FunctionalInterface
     private interface RowPass {
-        /**
-         * A worker.
-         *
-         * @param unseeded per seed set, whether some column has no seed of it at all (its vertical distance is
-         *                 "none" in every row)
-         */
-        RowWorker worker(boolean[] unseeded);
+        /** A worker. */
+        RowWorker worker();
     }
 
     /** Finishes rows whose vertical distances are known. */
@@ -395,7 +390,6 @@ public final class DistanceKernels {
         // row under it (rows + none if none, so that S - r > none)
         int[][][] above = new int[bands][sets][cols];
         int[][][] below = new int[bands][sets][cols];
-        boolean[] unseeded = new boolean[sets];
         for (int k = 0; k < sets; k++) {
             java.util.Arrays.fill(above[0][k], -none);
             for (int b = 1; b < bands; b++) {
@@ -413,10 +407,8 @@ public final class DistanceKernels {
             }
             boolean seeded = false;
             int[] lastBand = runs[bands - 1][k].last;
-            for (int c = 0; c < cols; c++) {
-                boolean has = lastBand[c] >= 0 || above[bands - 1][k][c] >= 0;
-                seeded |= has;
-                unseeded[k] |= !has;
+            for (int c = 0; c < cols && !seeded; c++) {
+                seeded = lastBand[c] >= 0 || above[bands - 1][k][c] >= 0;
             }
             if (!seeded) {
                 return k;
@@ -424,7 +416,7 @@ public final class DistanceKernels {
         }
         Bands.run(pool, bands, 1, (b0, b1) -> {
             for (int b = b0; b < b1; b++) {
-                verticalRows(runs[b], cols, none, above[b], below[b], pass.worker(unseeded));
+                verticalRows(runs[b], cols, none, above[b], below[b], pass.worker());
             }
         });
         return -1;
@@ -524,12 +516,11 @@ public final class DistanceKernels {
      * alone at 4096^2 (average); finding the boundaries with {@code Arrays.mismatch} (vectorised) instead of the
      * scalar loop was not faster (8.2-8.7 ms against 7.3-7.7 ms fastest samples at 1024^2, in alternation).
      *
-     * @param g        vertical distances of the row; not modified
-     * @param row      receives the squared distances
-     * @param unseeded whether some column has no seed (g is none there: no own term, no site)
+     * @param g    vertical distances of the row; not modified
+     * @param row  receives the squared distances
+     * @param none the vertical distance of a column without seed (no own term there, and never a site)
      */
-    private static void euclideanRowByRuns(int[] g, int[] row, int cols, int none, boolean unseeded,
-            RunScratch scratch) {
+    private static void euclideanRowByRuns(int[] g, int[] row, int cols, int none, RunScratch scratch) {
         int[] sites = scratch.sites;
         int[] site = scratch.site;
         int[] start = scratch.start;
@@ -591,23 +582,15 @@ public final class DistanceKernels {
             int height = gs * gs;
             int from = start[j];
             int to = start[j + 1];
-            if (!unseeded) {
-                // g(u)^2 <= (rows - 1)^2 and (u - s)^2 + g(s)^2 are at most Integer.MAX_VALUE
-                // (requireEuclideanFits), so their difference does not overflow
-                for (int u = from; u < to; u++) {
-                    int own = g[u];
-                    int x = index[u] - s;
-                    int e = x * x + height;
-                    int d = own * own - e;
-                    row[u] = e + (d & (d >> 31));
-                }
-            } else {
-                for (int u = from; u < to; u++) {
-                    int own = g[u];
-                    int x = index[u] - s;
-                    int e = x * x + height;
-                    row[u] = own == none ? e : Math.min(own * own, e);
-                }
+            // min(g(u)^2, e) where g(u) < none, else e (a column without seed has no own term): below none,
+            // g(u)^2 <= (rows - 1)^2 and e = (u - s)^2 + g(s)^2 are at most Integer.MAX_VALUE
+            // (requireEuclideanFits), so their difference does not overflow; at none it is masked out
+            for (int u = from; u < to; u++) {
+                int own = g[u];
+                int x = index[u] - s;
+                int e = x * x + height;
+                int d = own * own - e;
+                row[u] = e + (d & (d >> 31) & ((own - none) >> 31));
             }
         }
     }
@@ -879,7 +862,7 @@ public final class DistanceKernels {
     public static void manhattan(byte[] codes, int rows, int cols, boolean[] seed, int[] out, ForkJoinPool pool) {
         // "far" exceeds every real L1 distance (at most rows + cols - 2) and far + 1 cannot overflow
         final int far = rows + cols;
-        int unseededSet = columnsThenRows(codes, rows, cols, new boolean[][] {seed}, far, pool, unseeded -> {
+        int unseededSet = columnsThenRows(codes, rows, cols, new boolean[][] {seed}, far, pool, () -> {
             int[][] forward = new int[BLOCK][cols];
             return (vertical, top, count) -> {
                 if (count == BLOCK) {
