@@ -489,8 +489,12 @@ public final class DistanceKernels {
         final int[] site;
         final int[] start;
         final int[] index;
+        final int[] nearest;
+        final int[] height;
 
         RunScratch(int cols, int[] index) {
+            nearest = new int[cols];
+            height = new int[cols];
             sites = new int[cols];
             site = new int[cols];
             start = new int[cols + 1];
@@ -505,12 +509,15 @@ public final class DistanceKernels {
      * a boundary between two runs the end cell with the larger g is beaten beyond the boundary by the cell across
      * it (equal step, lower height). So {@code d(u) = min(g(u)^2, E(u))} where E is the lower envelope of the
      * parabolas at one cell per boundary (the side with the smaller g): Meijster's scan over about 1.4-5.4 % of the
-     * cells instead of all, then a branch-free fill {@code min(g(u)^2, (u - s)^2 + g(s)^2)} per envelope interval.
-     * The fill writes a row of its own (copied into the output by the caller), with u from an array of indices and the minimum by
-     * masks: C2 on JDK 17 vectorises that loop, but not one with {@code Math.min}, the loop index in the
-     * arithmetic, or arrays read or written at different offsets (the table of squares and the output row this
-     * replaced; about 1.5 against 0.6 ns a cell stand-alone). Scratch JMH on a loaded machine, office maps, sequential: the whole transform
-     * took 56-58 ms against 274 ms for the scan over every column at 4096^2, and 4.0-4.8 ms against 22 ms at
+     * cells instead of all, then a branch-free fill {@code min(g(u)^2, (u - s)^2 + g(s)^2)}. The fill writes every
+     * cell's site s and height g(s)^2, then the row in one loop into an array of its own (the caller copies it into
+     * the output), with u from an array of indices and the minimum by masks: C2 on JDK 17 vectorises that loop,
+     * but not one with {@code Math.min}, the loop index in the arithmetic, or arrays read or written at different
+     * offsets (the table of squares and the output row this replaced: about 1.5 against 0.6 ns a cell
+     * stand-alone); one loop per envelope interval was about 5 % slower at 1024^2 (40 intervals of 26 cells a
+     * row, mostly outside the vectorised part; interleaved calls in one JVM, medians of 300). Earlier, scratch JMH
+     * on a loaded machine, office maps, sequential: the whole transform took 56-58 ms against 274 ms for the scan
+     * over every column at 4096^2, and 4.0-4.8 ms against 22 ms at
      * 1024^2 (fastest samples of one run); the row pass alone 33-43 ms at 4096^2. Tried and dropped: a scan over
      * every column with the separators compared as fractions (no division) still took 172 ms for the row pass
      * alone at 4096^2 (average); finding the boundaries with {@code Arrays.mismatch} (vectorised) instead of the
@@ -576,22 +583,27 @@ public final class DistanceKernels {
             return;
         }
         start[k + 1] = cols;
+        // every cell's envelope site and its height, then one loop over the whole row: the intervals are short
+        // (26 cells on average at 1024^2), too short for the vectorised part of a loop per interval
+        int[] nearest = scratch.nearest;
+        int[] height = scratch.height;
         for (int j = 0; j <= k; j++) {
             int s = site[j];
-            int gs = g[s];
-            int height = gs * gs;
-            int from = start[j];
-            int to = start[j + 1];
-            // min(g(u)^2, e) where g(u) < none, else e (a column without seed has no own term): below none,
-            // g(u)^2 <= (rows - 1)^2 and e = (u - s)^2 + g(s)^2 are at most Integer.MAX_VALUE
-            // (requireEuclideanFits), so their difference does not overflow; at none it is masked out
-            for (int u = from; u < to; u++) {
-                int own = g[u];
-                int x = index[u] - s;
-                int e = x * x + height;
-                int d = own * own - e;
-                row[u] = e + (d & (d >> 31) & ((own - none) >> 31));
+            int h = g[s] * g[s];
+            for (int u = start[j], to = start[j + 1]; u < to; u++) {
+                nearest[u] = s;
+                height[u] = h;
             }
+        }
+        // min(g(u)^2, e) where g(u) < none, else e (a column without seed has no own term): below none, g(u)^2 <=
+        // (rows - 1)^2 and e = (u - s)^2 + g(s)^2 are at most Integer.MAX_VALUE (requireEuclideanFits), so their
+        // difference does not overflow; at none it is masked out
+        for (int u = 0; u < cols; u++) {
+            int own = g[u];
+            int x = index[u] - nearest[u];
+            int e = x * x + height[u];
+            int d = own * own - e;
+            row[u] = e + (d & (d >> 31) & ((own - none) >> 31));
         }
     }
 
