@@ -3,9 +3,6 @@ package io.envrep.core.internal;
 import io.envrep.core.distance.DistanceMetric;
 import io.envrep.core.distance.UnknownCells;
 import io.envrep.core.grid.CellState;
-import java.lang.invoke.MethodHandles;
-import java.lang.invoke.VarHandle;
-import java.nio.ByteOrder;
 import java.util.concurrent.ForkJoinPool;
 
 /**
@@ -261,9 +258,6 @@ public final class DistanceKernels {
     private static final int BLOCK = 4;
     /** Fewest rows per band of the parallel {@link #columnsThenRows}. */
     private static final int MIN_BAND_ROWS = 32;
-    /** Codes read as eight-byte words, to skip equal words of two rows at once. */
-    private static final VarHandle LONGS = MethodHandles.byteArrayViewVarHandle(long[].class,
-            ByteOrder.LITTLE_ENDIAN);
 
     /** The row pass of {@link #columnsThenRows}: makes one worker, with its own scratch, per band of rows. */
     @FunctionalInterface
@@ -306,13 +300,18 @@ public final class DistanceKernels {
             for (int r = end - 2; r >= Math.max(top - 1, 0); r--) {
                 int upper = r * cols;
                 int lower = upper + cols;
-                int c = 0;
-                for (; c + 8 <= cols; c += 8) {
-                    if ((long) LONGS.get(codes, upper + c) != (long) LONGS.get(codes, lower + c)) {
-                        pair(codes, seed, upper, lower, r, c, c + 8);
+                // the rows differ only at a few cells (the edges of walls): jump from difference to difference,
+                // then look at the 16 cells from each
+                for (int c = 0; c < cols;) {
+                    int m = java.util.Arrays.mismatch(codes, upper + c, upper + cols, codes, lower + c, lower + cols);
+                    if (m < 0) {
+                        break;
                     }
+                    c += m;
+                    int to = Math.min(c + 16, cols);
+                    pair(codes, seed, upper, lower, r, c, to);
+                    c = to;
                 }
-                pair(codes, seed, upper, lower, r, c, cols);
             }
             int bottom = (end - 1) * cols;
             int head = top * cols;
@@ -356,8 +355,9 @@ public final class DistanceKernels {
      *
      * <p>DESIGN NOTE: the vertical distance is {@code min(r - P, max(S - r, 0))}, P the last seed row above the
      * run of non-seeds r is in and S the first seed row at or below r, and P and S change only where a run of
-     * seeds ends. So a first pass finds the run ends bottom up (two rows compared eight codes at a time, equal
-     * words skipped; the cells where a seed run ends become events that carry the next seed row), and the second,
+     * seeds ends. So a first pass finds the run ends bottom up (two rows compared with {@code Arrays.mismatch},
+     * which jumps over equal cells many at a time: the EDT at 1024^2 took 5-15 % less than with a loop over
+     * eight-byte words, stand-alone medians of 100, three pairs in alternation; the cells where a seed run ends become events that carry the next seed row), and the second,
      * top down, applies each row's events to P and S and computes the row's distances in one vectorisable loop
      * into a small scratch that the row pass reads while it is in cache. The output is written once, by the row
      * pass; the top-down and bottom-up sweeps this replaced wrote and read it as an intermediate (at 4096^2 they
