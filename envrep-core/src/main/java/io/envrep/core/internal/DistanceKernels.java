@@ -100,9 +100,9 @@ public final class DistanceKernels {
             int unseededSet = columnsThenRows(codes, rows, cols, new boolean[][] {seed}, none, pool, () -> {
                 RunScratch scratch = new RunScratch(cols, index);
                 int[] row = new int[cols];
-                return (vertical, top, count) -> {
+                return (block, top, count) -> {
                     for (int i = 0; i < count; i++) {
-                        euclideanRowByRuns(vertical[0][i], row, cols, none, scratch);
+                        euclideanRowByRuns(block.distances[0][i], block.changes[0][i], row, cols, none, scratch);
                         System.arraycopy(row, 0, out, (top + i) * cols, cols);
                     }
                 };
@@ -167,10 +167,10 @@ public final class DistanceKernels {
             RunScratch scratch = new RunScratch(cols, index);
             int[] plus = new int[cols];
             int[] minus = new int[cols];
-            return (vertical, top, count) -> {
+            return (block, top, count) -> {
                 for (int i = 0; i < count; i++) {
-                    euclideanRowByRuns(vertical[0][i], plus, cols, none, scratch);
-                    euclideanRowByRuns(vertical[1][i], minus, cols, none, scratch);
+                    euclideanRowByRuns(block.distances[0][i], block.changes[0][i], plus, cols, none, scratch);
+                    euclideanRowByRuns(block.distances[1][i], block.changes[1][i], minus, cols, none, scratch);
                     for (int u = 0; u < cols; u++) {
                         plus[u] -= minus[u];
                     }
@@ -270,8 +270,27 @@ public final class DistanceKernels {
     @FunctionalInterface
     private interface RowWorker {
         /** Rows {@code top .. top + count - 1}, {@code count <= BLOCK}; row {@code top + i}'s vertical distances
-         * to seed set k are {@code vertical[k][i]}. */
-        void rows(int[][][] vertical, int top, int count);
+         * to seed set k are {@code block.distances[k][i]}. */
+        void rows(VerticalBlock block, int top, int count);
+    }
+
+    /**
+     * A block of rows' vertical distances, per seed set and row, and where along each row they may change: bit
+     * {@code c} of {@code changes[k][i]} is clear only if column c has the same last seed above and first seed
+     * below as column {@code c - 1} in that row (then both have the same distance). DESIGN NOTE: the bits change
+     * only where a seed run ends, so the row pass looks for the boundaries between runs of equal g only at the set
+     * bits instead of comparing every pair of neighbours: the sequential EDT took 8 % less at 1024^2 and 15 % less
+     * at 4096^2 (stand-alone medians, three and two pairs in alternation; the scan over every column had cost
+     * about 1.7 ns a cell at 4096^2).
+     */
+    private static final class VerticalBlock {
+        final int[][][] distances;
+        final long[][][] changes;
+
+        VerticalBlock(int sets, int cols) {
+            distances = new int[sets][BLOCK][cols];
+            changes = new long[sets][BLOCK][(cols + 63) >>> 6];
+        }
     }
 
     /**
@@ -445,7 +464,14 @@ public final class DistanceKernels {
             }
             e[k] = runs[k].count - 3;
         }
-        int[][][] vertical = new int[sets][BLOCK][cols];
+        // per set, bit c: column c's (last, next) differs from column c - 1's
+        long[][] changes = new long[sets][(cols + 63) >>> 6];
+        for (int k = 0; k < sets; k++) {
+            for (int c = 1; c < cols; c++) {
+                markChange(lastSeed[k], nextSeed[k], changes[k], c);
+            }
+        }
+        VerticalBlock block = new VerticalBlock(sets, cols);
         for (int top = top0; top < end; top += BLOCK) {
             int count = Math.min(BLOCK, end - top);
             for (int i = 0; i < count; i++) {
@@ -459,12 +485,29 @@ public final class DistanceKernels {
                         int c = events[j + 1];
                         last[c] = r - 1;
                         next[c] = events[j + 2] >= 0 ? events[j + 2] : below[k][c];
+                        if (c > 0) {
+                            markChange(last, next, changes[k], c);
+                        }
+                        if (c + 1 < cols) {
+                            markChange(last, next, changes[k], c + 1);
+                        }
                     }
                     e[k] = j;
-                    verticalRow(last, next, r, none, vertical[k][i], cols);
+                    verticalRow(last, next, r, none, block.distances[k][i], cols);
+                    System.arraycopy(changes[k], 0, block.changes[k][i], 0, changes[k].length);
                 }
             }
-            worker.rows(vertical, top, count);
+            worker.rows(block, top, count);
+        }
+    }
+
+    /** Sets bit c of {@code changes} iff column c's last or next seed differs from column {@code c - 1}'s. */
+    private static void markChange(int[] last, int[] next, long[] changes, int c) {
+        long bit = 1L << c;
+        if (last[c] != last[c - 1] || next[c] != next[c - 1]) {
+            changes[c >>> 6] |= bit;
+        } else {
+            changes[c >>> 6] &= ~bit;
         }
     }
 
@@ -523,26 +566,31 @@ public final class DistanceKernels {
      * alone at 4096^2 (average); finding the boundaries with {@code Arrays.mismatch} (vectorised) instead of the
      * scalar loop was not faster (8.2-8.7 ms against 7.3-7.7 ms fastest samples at 1024^2, in alternation).
      *
-     * @param g    vertical distances of the row; not modified
+     * @param g       vertical distances of the row; not modified
+     * @param changes bit c clear where {@code g[c] == g[c - 1]} is known (see {@link VerticalBlock}); not modified
      * @param row  receives the squared distances
      * @param none the vertical distance of a column without seed (no own term there, and never a site)
      */
-    private static void euclideanRowByRuns(int[] g, int[] row, int cols, int none, RunScratch scratch) {
+    private static void euclideanRowByRuns(int[] g, long[] changes, int[] row, int cols, int none,
+            RunScratch scratch) {
         int[] sites = scratch.sites;
         int[] site = scratch.site;
         int[] start = scratch.start;
         int[] index = scratch.index;
+        // the boundaries between runs, among the columns where g may change
         int n = 0;
-        int prev = g[0];
-        for (int u = 1; u < cols; u++) {
-            int x = g[u];
-            if (x != prev) {
-                // a one-cell run lower than both neighbours is chosen by both its boundaries: keep it once
-                int chosen = x < prev ? u : u - 1;
-                if (n == 0 || sites[n - 1] != chosen) {
-                    sites[n++] = chosen;
+        for (int w = 0; w < changes.length; w++) {
+            for (long bits = changes[w]; bits != 0; bits &= bits - 1) {
+                int u = (w << 6) + Long.numberOfTrailingZeros(bits);
+                int x = g[u];
+                int prev = g[u - 1];
+                if (x != prev) {
+                    // a one-cell run lower than both neighbours is chosen by both its boundaries: keep it once
+                    int chosen = x < prev ? u : u - 1;
+                    if (n == 0 || sites[n - 1] != chosen) {
+                        sites[n++] = chosen;
+                    }
                 }
-                prev = x;
             }
         }
         int k = -1;
@@ -876,12 +924,13 @@ public final class DistanceKernels {
         final int far = rows + cols;
         int unseededSet = columnsThenRows(codes, rows, cols, new boolean[][] {seed}, far, pool, () -> {
             int[][] forward = new int[BLOCK][cols];
-            return (vertical, top, count) -> {
+            return (block, top, count) -> {
+                int[][] vertical = block.distances[0];
                 if (count == BLOCK) {
-                    manhattanRows4(vertical[0], forward, out, top * cols, cols, far);
+                    manhattanRows4(vertical, forward, out, top * cols, cols, far);
                 } else {
                     for (int i = 0; i < count; i++) {
-                        manhattanRow(vertical[0][i], forward[0], out, (top + i) * cols, cols, far);
+                        manhattanRow(vertical[i], forward[0], out, (top + i) * cols, cols, far);
                     }
                 }
             };
