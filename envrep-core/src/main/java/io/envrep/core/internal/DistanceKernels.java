@@ -901,11 +901,12 @@ public final class DistanceKernels {
     /**
      * Exact Manhattan (L1, 4-neighbour brushfire) distance in cells, separably: the column pass of
      * {@link #columnsThenRows} gives the vertical distance h to the nearest seed of each column, then each row takes
-     * {@code min_s |u - s| + h(s)} by a sweep forward ({@code f = min(h, f + 1)}) and one back. Exact for L1 and
+     * {@code min_s |u - s| + h(s)}: by runs of equal h where they are long ({@link #LONG_RUN}), else by a sweep
+     * forward ({@code f = min(h, f + 1)}) and one back. Exact for L1 and
      * equal to a breadth-first brushfire from all seeds at once; O(rows * cols), the output written once. With a
      * pool, bands of rows run on it, with the same integers as sequentially.
      *
-     * <p>DESIGN NOTE: a sweep is a chain of dependent min-plus steps, so the row pass runs the four rows of a block
+     * <p>DESIGN NOTE: a sweep is a chain of dependent min-plus steps, so the sweeps run the four rows of a block
      * side by side (four independent chains). This replaced a two-pass raster scan (Rosenfeld and Pfaltz, four rows
      * skewed by a column, bands with virtual rows from the other bands' first and last seeds), which had beaten the
      * separable kernel while the column pass still wrote and read its vertical distances through the output: with
@@ -922,11 +923,28 @@ public final class DistanceKernels {
     public static void manhattan(byte[] codes, int rows, int cols, boolean[] seed, int[] out, ForkJoinPool pool) {
         // "far" exceeds every real L1 distance (at most rows + cols - 2) and far + 1 cannot overflow
         final int far = rows + cols;
+        int[] index = indices(cols);
         int unseededSet = columnsThenRows(codes, rows, cols, new boolean[][] {seed}, far, pool, () -> {
+            RunScratch scratch = new RunScratch(cols, index);
+            int[] row = new int[cols];
             int[][] forward = new int[BLOCK][cols];
             return (block, top, count) -> {
                 int[][] vertical = block.distances[0];
-                if (count == BLOCK) {
+                // long runs (few columns where g may change): by runs; short ones: the sweeps
+                boolean longRuns = true;
+                for (int i = 0; i < count && longRuns; i++) {
+                    int candidates = 0;
+                    for (long w : block.changes[0][i]) {
+                        candidates += Long.bitCount(w);
+                    }
+                    longRuns = (long) candidates * LONG_RUN < cols;
+                }
+                if (longRuns) {
+                    for (int i = 0; i < count; i++) {
+                        manhattanRowByRuns(vertical[i], block.changes[0][i], row, cols, far, scratch);
+                        System.arraycopy(row, 0, out, (top + i) * cols, cols);
+                    }
+                } else if (count == BLOCK) {
                     manhattanRows4(vertical, forward, out, top * cols, cols, far);
                 } else {
                     for (int i = 0; i < count; i++) {
@@ -939,6 +957,14 @@ public final class DistanceKernels {
             java.util.Arrays.fill(out, NO_SEED);
         }
     }
+
+    /**
+     * The mean run length (cells a column where g may change) from which the L1 row pass goes by runs. DESIGN
+     * NOTE: by runs, the sequential L1 of the office maps took 49 against 64 ms at 4096^2 (runs of about 70 cells)
+     * but 5.0-5.2 against 4.5-4.7 ms at 1024^2 (about 18 cells, too short for the vectorised part of the loops);
+     * stand-alone medians, pairs in alternation.
+     */
+    private static final int LONG_RUN = 32;
 
     /** The L1 row pass of one row: {@code min_s |u - s| + h(s)}, a sweep forward into a scratch and one back. */
     private static void manhattanRow(int[] h, int[] forward, int[] out, int oo, int cols, int far) {
@@ -994,6 +1020,64 @@ public final class DistanceKernels {
             out[o1 + u] = a1;
             out[o2 + u] = a2;
             out[o3 + u] = a3;
+        }
+    }
+
+    /**
+     * The L1 row pass {@code d(u) = min_v |u - v| + g(v)} by runs of equal g: a sweep forward and one back over
+     * the runs give each run {@code [a, e]} of value h the best value arriving from the left at a ({@code L}) and
+     * from the right at e ({@code R}), and then {@code d(u) = min(h, L + u - a, R + e - u)} in the run, one loop
+     * per run with the minimum by masks (vectorised by C2 in long runs).
+     *
+     * @param g       vertical distances of the row ({@code far} for a column without seed); not modified
+     * @param changes bit c clear where {@code g[c] == g[c - 1]} is known (see {@link VerticalBlock}); not modified
+     * @param row     receives the distances
+     * @param far     a value above every distance, {@code rows + cols}
+     */
+    private static void manhattanRowByRuns(int[] g, long[] changes, int[] row, int cols, int far,
+            RunScratch scratch) {
+        // starts[j]: the first cell of run j, runs 0 .. n - 1, starts[n] = cols
+        int[] starts = scratch.start;
+        int n = 1;
+        starts[0] = 0;
+        for (int w = 0; w < changes.length; w++) {
+            for (long bits = changes[w]; bits != 0; bits &= bits - 1) {
+                int u = (w << 6) + Long.numberOfTrailingZeros(bits);
+                if (g[u] != g[u - 1]) {
+                    starts[n++] = u;
+                }
+            }
+        }
+        starts[n] = cols;
+        int[] fromLeft = scratch.sites;
+        int[] fromRight = scratch.site;
+        int best = far;
+        for (int j = 0; j < n; j++) {
+            fromLeft[j] = best;
+            int a = starts[j];
+            best = Math.min(g[a], best + starts[j + 1] - 1 - a) + 1;
+        }
+        best = far;
+        for (int j = n - 1; j >= 0; j--) {
+            fromRight[j] = best;
+            int a = starts[j];
+            best = Math.min(g[a], best + starts[j + 1] - 1 - a) + 1;
+        }
+        // the values stay below 3 (rows + cols), so the differences do not overflow
+        int[] index = scratch.index;
+        for (int j = 0; j < n; j++) {
+            int a = starts[j];
+            int end = starts[j + 1];
+            int h = g[a];
+            int left = fromLeft[j] - a;
+            int right = fromRight[j] + end - 1;
+            for (int u = a; u < end; u++) {
+                int x = index[u];
+                int d = left + x - h;
+                int v = h + (d & (d >> 31));
+                d = right - x - v;
+                row[u] = v + (d & (d >> 31));
+            }
         }
     }
 

@@ -165,6 +165,71 @@ class BandedTransformTest {
         }
     }
 
+    /**
+     * The L1 row pass, by runs where they are long (rectangles, few changes along a row) and by sweeps where they
+     * are short (noise), against a breadth-first brushfire from all obstacles, sequentially and in bands.
+     */
+    @Test
+    void manhattan_onLongAndShortRuns_equalsBrushfire() {
+        Random random = new Random(20261216L);
+        int[][] shapes = {{300, 400}, {257, 1}, {1, 333}, {128, 513}, {411, 97}, {70, 2000}};
+        DistanceTransform plain = DistanceTransform.of(DistanceTransform.Options.of(DistanceMetric.MANHATTAN));
+        DistanceTransform banded = DistanceTransform.of(DistanceTransform.Options.of(DistanceMetric.MANHATTAN)
+                .withParallelism(Parallelism.of(pool)));
+        for (int[] shape : shapes) {
+            for (int rectangles : new int[] {1, 12, 80}) {
+                for (double noise : new double[] {0.0, 0.001, 0.05}) {
+                    OccupancyGrid grid = rectanglesAndNoise(random, shape[0], shape[1], rectangles, noise);
+                    int[] expected = brushfire(grid);
+                    DistanceField a = plain.apply(grid);
+                    DistanceField b = banded.apply(grid);
+                    for (int r = 0; r < shape[0]; r++) {
+                        for (int c = 0; c < shape[1]; c++) {
+                            int e = expected[r * shape[1] + c];
+                            double want = e < 0 ? Double.POSITIVE_INFINITY : e;
+                            String where = shape[0] + " x " + shape[1] + ", " + rectangles + " rectangles, noise "
+                                    + noise + " at (" + r + ", " + c + ")";
+                            assertEquals(want, a.distanceCells(r, c), where);
+                            assertEquals(want, b.distanceCells(r, c), "banded " + where);
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /** 4-neighbour breadth-first search from every obstacle (occupied or unknown) at once; -1 where unreached. */
+    private static int[] brushfire(OccupancyGrid grid) {
+        int rows = grid.geometry().rows();
+        int cols = grid.geometry().cols();
+        int[] d = new int[rows * cols];
+        java.util.Arrays.fill(d, -1);
+        java.util.ArrayDeque<Integer> queue = new java.util.ArrayDeque<>();
+        for (int r = 0; r < rows; r++) {
+            for (int c = 0; c < cols; c++) {
+                if (grid.state(r, c) != CellState.FREE) {
+                    d[r * cols + c] = 0;
+                    queue.add(r * cols + c);
+                }
+            }
+        }
+        int[][] steps = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+        while (!queue.isEmpty()) {
+            int i = queue.poll();
+            int r = i / cols;
+            int c = i % cols;
+            for (int[] s : steps) {
+                int nr = r + s[0];
+                int nc = c + s[1];
+                if (nr >= 0 && nr < rows && nc >= 0 && nc < cols && d[nr * cols + nc] < 0) {
+                    d[nr * cols + nc] = d[i] + 1;
+                    queue.add(nr * cols + nc);
+                }
+            }
+        }
+        return d;
+    }
+
     private static OccupancyGrid rectanglesAndNoise(Random random, int rows, int cols, int rectangles,
             double noise) {
         OccupancyGrid.Builder b = OccupancyGrid.builder(GridGeometry.of(rows, cols, 0.05));
