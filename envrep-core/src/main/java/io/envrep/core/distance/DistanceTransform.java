@@ -117,11 +117,13 @@ public final class DistanceTransform {
      * @param grid the grid; not modified
      * @return the field
      * @throws IllegalArgumentException if the metric is Euclidean and {@code (rows-1)^2 + (cols-1)^2} exceeds
-     *                                  {@code Integer.MAX_VALUE}
+     *                                  {@code Integer.MAX_VALUE}, or Manhattan and {@code rows + cols} exceeds
+     *                                  {@code 2^28} (checked before anything is allocated)
      */
     public DistanceField apply(OccupancyGrid grid) {
         Objects.requireNonNull(grid, "grid");
         GridGeometry g = grid.geometry();
+        DistanceKernels.requireFits(options.metric(), g.rows(), g.cols());
         int[] out = new int[g.cellCount()];
         DistanceKernels.transform(options.metric(), grid.codesView(), g.rows(), g.cols(),
                 DistanceKernels.seedFlags(options.unknownCells(), true), out,

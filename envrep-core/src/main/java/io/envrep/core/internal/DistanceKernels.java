@@ -54,9 +54,9 @@ public final class DistanceKernels {
      */
     public static void transform(DistanceMetric metric, byte[] codes, int rows, int cols, boolean[] seed, int[] out,
             ForkJoinPool pool) {
+        requireFits(metric, rows, cols);
         switch (metric) {
             case EUCLIDEAN:
-                requireEuclideanFits(rows, cols);
                 squaredEuclidean(codes, rows, cols, seed, out, null, pool);
                 break;
             case MANHATTAN:
@@ -218,6 +218,41 @@ public final class DistanceKernels {
             return;
         }
         Bands.run(pool, rows, Math.max(1, ROW_BAND_CELLS / cols), (r0, r1) -> borderRows(out, cols, none, r0, r1));
+    }
+
+    /**
+     * Checks that a metric's kernel can take a grid of this size: {@link #requireEuclideanFits} for Euclidean,
+     * {@link #requireManhattanFits} for Manhattan; chessboard takes every grid.
+     *
+     * @param metric the metric
+     * @param rows   number of rows
+     * @param cols   number of columns
+     * @throws IllegalArgumentException if the kernel's integers would overflow
+     */
+    public static void requireFits(DistanceMetric metric, int rows, int cols) {
+        if (metric == DistanceMetric.EUCLIDEAN) {
+            requireEuclideanFits(rows, cols);
+        } else if (metric == DistanceMetric.MANHATTAN) {
+            requireManhattanFits(rows, cols);
+        }
+    }
+
+    /** The largest {@code rows + cols} of the Manhattan kernel (its intermediate values reach 4 (rows + cols)). */
+    static final int MAX_MANHATTAN_EXTENT = 1 << 28;
+
+    /**
+     * Checks that the Manhattan kernel's integers fit: {@code rows + cols <= 2^28}.
+     *
+     * @param rows number of rows
+     * @param cols number of columns
+     * @throws IllegalArgumentException if {@code rows + cols} exceeds {@code 2^28}
+     */
+    public static void requireManhattanFits(int rows, int cols) {
+        if ((long) rows + cols > MAX_MANHATTAN_EXTENT) {
+            throw new IllegalArgumentException("grid of " + rows + " x " + cols
+                    + " cells is too large for the Manhattan kernel: rows + cols must be <= " + MAX_MANHATTAN_EXTENT
+                    + ", got " + ((long) rows + cols));
+        }
     }
 
     /**
@@ -513,8 +548,8 @@ public final class DistanceKernels {
 
     /**
      * One row's vertical distances {@code min(r - last, max(next - r, 0), none)}, with masks and into a row of its
-     * own: C2 on JDK 17 vectorises that, not {@code Math.min} nor a store at an offset (the operands are below
-     * 2^30, so the differences do not overflow).
+     * own: C2 on JDK 17 vectorises that, not {@code Math.min} nor a store at an offset (the operands are at most
+     * {@code 2 rows + none}, which the callers keep below 2^30, so the differences do not overflow).
      */
     private static void verticalRow(int[] lastSeed, int[] nextSeed, int r, int none, int[] row, int cols) {
         for (int c = 0; c < cols; c++) {
@@ -919,9 +954,11 @@ public final class DistanceKernels {
      * @param seed  256 flags, indexed by unsigned code; not modified
      * @param out   distances in cells; modified (overwritten)
      * @param pool  the pool to run bands in, or null to run sequentially
+     * @throws IllegalArgumentException if {@code rows + cols} exceeds {@code 2^28}
      */
     public static void manhattan(byte[] codes, int rows, int cols, boolean[] seed, int[] out, ForkJoinPool pool) {
-        // "far" exceeds every real L1 distance (at most rows + cols - 2) and far + 1 cannot overflow
+        requireManhattanFits(rows, cols);
+        // "far" exceeds every real L1 distance (at most rows + cols - 2); the values stay below 4 (rows + cols)
         final int far = rows + cols;
         int[] index = indices(cols);
         int unseededSet = columnsThenRows(codes, rows, cols, new boolean[][] {seed}, far, pool, () -> {
@@ -959,7 +996,7 @@ public final class DistanceKernels {
     }
 
     /**
-     * The mean run length (cells a column where g may change) from which the L1 row pass goes by runs. DESIGN
+     * The mean run length, in cells per column where g may change, from which the L1 row pass goes by runs. DESIGN
      * NOTE: by runs, the sequential L1 of the office maps took 49 against 64 ms at 4096^2 (runs of about 70 cells)
      * but 5.0-5.2 against 4.5-4.7 ms at 1024^2 (about 18 cells, too short for the vectorised part of the loops);
      * stand-alone medians, pairs in alternation.

@@ -95,6 +95,11 @@ public final class SignedDistanceField {
         boolean[] obstacle = DistanceKernels.seedFlags(options.unknownCells(), true);
         boolean[] free = DistanceKernels.seedFlags(options.unknownCells(), false);
         ForkJoinPool pool = options.parallelism().pool().orElse(null);
+        if (convention == SdfConvention.BOUNDARY) {
+            DistanceKernels.requireBorderFits(g.rows(), g.cols());
+        } else {
+            DistanceKernels.requireFits(options.metric(), g.rows(), g.cols());
+        }
         // Outside: distance from non-obstacle cells to the obstacles; inside: from obstacles to non-obstacles.
         int[] out = new int[g.cellCount()];
         if (convention == SdfConvention.CENTER && options.metric() == DistanceMetric.EUCLIDEAN) {
