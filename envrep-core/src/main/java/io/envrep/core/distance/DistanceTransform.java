@@ -15,10 +15,12 @@ import java.util.Objects;
  *
  * <p>Algorithms: {@link DistanceMetric#EUCLIDEAN} is the exact separable transform of Meijster, Roerdink and
  * Hesselink (2000) on integer squared distances; Manhattan (4-neighbour) is separable too (the same column pass,
- * then a sweep forward and back along each row); chessboard (8-neighbour) uses a two-pass raster scan (Rosenfeld
- * and Pfaltz 1966). All are exact and O(rows * cols) time; the field takes 4 bytes per
- * cell. Euclidean and Manhattan run in bands on a pool when {@link Options#parallelism()} gives one, with results
- * identical to the sequential ones.
+ * then each row by runs of equal column distance, or by a sweep forward and back where the runs are short);
+ * chessboard (8-neighbour) uses a two-pass raster scan (Rosenfeld and Pfaltz 1966). All are exact and
+ * O(rows * cols) time; the field takes 4 bytes per cell (while it is computed, Euclidean and Manhattan also keep 3
+ * ints for every place where a run of obstacles ends along a column: 0.25-1 % of the cells of the office maps,
+ * at most half of them). Euclidean and Manhattan run in bands on a pool when {@link Options#parallelism()} gives
+ * one, with results identical to the sequential ones.
  *
  * <p>Use the static {@link #compute(OccupancyGrid)} for the defaults, or {@link #of(Options)} for a configured
  * instance.
@@ -118,7 +120,7 @@ public final class DistanceTransform {
      * @return the field
      * @throws IllegalArgumentException if the metric is Euclidean and {@code (rows-1)^2 + (cols-1)^2} exceeds
      *                                  {@code Integer.MAX_VALUE}, or Manhattan and {@code rows + cols} exceeds
-     *                                  {@code 2^28} (checked before anything is allocated)
+     *                                  {@code 2^29} (checked before anything is allocated)
      */
     public DistanceField apply(OccupancyGrid grid) {
         Objects.requireNonNull(grid, "grid");

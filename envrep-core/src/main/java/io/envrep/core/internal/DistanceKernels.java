@@ -10,9 +10,8 @@ import java.util.concurrent.ForkJoinPool;
  * {@code seed[code & 0xFF]} is true; every kernel writes, for every cell, a distance to the nearest seed cell
  * centre, or {@link #NO_SEED} when the grid has no seed at all.
  *
- * <p>Inputs are not modified except {@code out}, which is overwritten completely. The kernels assume valid input
- * ({@code out.length == rows * cols}, and for the Euclidean kernel {@code (rows-1)^2 + (cols-1)^2 <=
- * Integer.MAX_VALUE}).
+ * <p>Inputs are not modified except {@code out}, which is overwritten completely. The kernels assume
+ * {@code out.length == rows * cols} and check their size limits ({@link #requireFits}).
  */
 public final class DistanceKernels {
 
@@ -39,7 +38,7 @@ public final class DistanceKernels {
     }
 
     /**
-     * Runs the kernel of a metric, after checking that the Euclidean squared distances fit in an int.
+     * Runs the kernel of a metric, after checking its size limit ({@link #requireFits}).
      *
      * @param metric the metric
      * @param codes  cell codes, row-major; not modified
@@ -49,8 +48,7 @@ public final class DistanceKernels {
      * @param out    squared distances (Euclidean) or distances (brushfire) in cells; modified (overwritten)
      * @param pool   the pool for the Euclidean and Manhattan kernels' bands, or null for sequential (chessboard is
      *               always sequential)
-     * @throws IllegalArgumentException if the metric is Euclidean and {@code (rows-1)^2 + (cols-1)^2} exceeds
-     *                                  {@code Integer.MAX_VALUE}
+     * @throws IllegalArgumentException if the grid is too large for the metric's kernel
      */
     public static void transform(DistanceMetric metric, byte[] codes, int rows, int cols, boolean[] seed, int[] out,
             ForkJoinPool pool) {
@@ -75,7 +73,9 @@ public final class DistanceKernels {
      * Meijster, Roerdink and Hesselink (2000): a column pass computing the vertical distance g to the nearest seed,
      * then a row pass taking the lower envelope of the parabolas {@code (x - s)^2 + g(s)^2} with the integer
      * separator {@code Sep(i, u) = (u^2 - i^2 + f(u) - f(i)) div (2 (u - i))}. O(rows * cols) time; scratch of a
-     * few {@code cols}-sized int arrays per worker, allocated once and reused for every row.
+     * few {@code cols}-sized int arrays per worker, allocated once and reused for every row, and without features
+     * the seed-run events of {@link #columnsThenRows} (3 ints for every place where a run of seeds ends along a
+     * column: 0.25-1 % of the cells on the office maps, at most half of them).
      *
      * <p>Without features the row pass works on runs of equal g and needs the lower envelope only at one cell per
      * run boundary (see {@code euclideanRowByRuns}). With a pool, bands of rows run the column pass and the row
@@ -121,9 +121,7 @@ public final class DistanceKernels {
             });
             if (!seeded) {
                 java.util.Arrays.fill(out, NO_SEED);
-                if (features != null) {
-                    java.util.Arrays.fill(features, -1);
-                }
+                java.util.Arrays.fill(features, -1);
             }
             return;
         }
@@ -237,15 +235,15 @@ public final class DistanceKernels {
         }
     }
 
-    /** The largest {@code rows + cols} of the Manhattan kernel (its intermediate values reach 4 (rows + cols)). */
-    static final int MAX_MANHATTAN_EXTENT = 1 << 28;
+    /** The largest {@code rows + cols} of the Manhattan kernel (its values stay within 2 (rows + cols)). */
+    static final int MAX_MANHATTAN_EXTENT = 1 << 29;
 
     /**
-     * Checks that the Manhattan kernel's integers fit: {@code rows + cols <= 2^28}.
+     * Checks that the Manhattan kernel's integers fit: {@code rows + cols <= 2^29}.
      *
      * @param rows number of rows
      * @param cols number of columns
-     * @throws IllegalArgumentException if {@code rows + cols} exceeds {@code 2^28}
+     * @throws IllegalArgumentException if {@code rows + cols} exceeds {@code 2^29}
      */
     public static void requireManhattanFits(int rows, int cols) {
         if ((long) rows + cols > MAX_MANHATTAN_EXTENT) {
@@ -293,6 +291,8 @@ public final class DistanceKernels {
     private static final int BLOCK = 4;
     /** Fewest rows per band of the parallel {@link #columnsThenRows}. */
     private static final int MIN_BAND_ROWS = 32;
+    /** Most cells per band of {@link #columnsThenRows}. */
+    private static final long MAX_BAND_CELLS = 1L << 29;
 
     /** The row pass of {@link #columnsThenRows}: makes one worker, with its own scratch, per band of rows. */
     @FunctionalInterface
@@ -411,7 +411,8 @@ public final class DistanceKernels {
      * run of non-seeds r is in and S the first seed row at or below r, and P and S change only where a run of
      * seeds ends. So a first pass finds the run ends bottom up (two rows compared with {@code Arrays.mismatch},
      * which jumps over equal cells many at a time: the EDT at 1024^2 took 5-15 % less than with a loop over
-     * eight-byte words, stand-alone medians of 100, three pairs in alternation; the cells where a seed run ends become events that carry the next seed row), and the second,
+     * eight-byte words, stand-alone medians of 100, three pairs in alternation; the cells where a seed run ends
+     * become events that carry the next seed row), and the second,
      * top down, applies each row's events to P and S and computes the row's distances in one vectorisable loop
      * into a small scratch that the row pass reads while it is in cache. The output is written once, by the row
      * pass; the top-down and bottom-up sweeps this replaced wrote and read it as an intermediate (at 4096^2 they
@@ -428,6 +429,9 @@ public final class DistanceKernels {
             ForkJoinPool pool, RowPass pass) {
         int sets = seeds.length;
         int bands = pool == null ? 1 : Math.max(1, Math.min(4 * pool.getParallelism(), rows / MIN_BAND_ROWS));
+        // a band's events take at most 1.5 ints per cell: bands of at most 2^29 cells keep them (and the doubling
+        // of their array) within an int array
+        bands = (int) Math.min(rows, Math.max(bands, ((long) rows * cols + MAX_BAND_CELLS - 1) / MAX_BAND_CELLS));
         int[] tops = new int[bands + 1];
         for (int b = 0; b <= bands; b++) {
             tops[b] = (int) ((long) rows * b / bands);
@@ -561,7 +565,7 @@ public final class DistanceKernels {
         }
     }
 
-    /** Scratch of one worker for {@link #euclideanRowByRuns}, reused for every row. */
+    /** Scratch of one worker for the row passes by runs (Euclidean and L1), reused for every row. */
     private static final class RunScratch {
         final int[] sites;
         final int[] site;
@@ -954,11 +958,11 @@ public final class DistanceKernels {
      * @param seed  256 flags, indexed by unsigned code; not modified
      * @param out   distances in cells; modified (overwritten)
      * @param pool  the pool to run bands in, or null to run sequentially
-     * @throws IllegalArgumentException if {@code rows + cols} exceeds {@code 2^28}
+     * @throws IllegalArgumentException if {@code rows + cols} exceeds {@code 2^29}
      */
     public static void manhattan(byte[] codes, int rows, int cols, boolean[] seed, int[] out, ForkJoinPool pool) {
         requireManhattanFits(rows, cols);
-        // "far" exceeds every real L1 distance (at most rows + cols - 2); the values stay below 4 (rows + cols)
+        // "far" exceeds every real L1 distance (at most rows + cols - 2); the values stay within 2 (rows + cols)
         final int far = rows + cols;
         int[] index = indices(cols);
         int unseededSet = columnsThenRows(codes, rows, cols, new boolean[][] {seed}, far, pool, () -> {
@@ -1100,7 +1104,7 @@ public final class DistanceKernels {
             int a = starts[j];
             best = Math.min(g[a], best + starts[j + 1] - 1 - a) + 1;
         }
-        // the values stay below 3 (rows + cols), so the differences do not overflow
+        // the values stay within 2 (rows + cols), so the differences do not overflow
         int[] index = scratch.index;
         for (int j = 0; j < n; j++) {
             int a = starts[j];

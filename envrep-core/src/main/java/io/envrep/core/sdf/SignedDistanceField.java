@@ -22,14 +22,15 @@ import java.util.concurrent.ForkJoinPool;
  * cell in magnitude. A grid with no obstacle gives {@code +Infinity} everywhere, a grid with no free cell
  * {@code -Infinity} everywhere.
  *
- * <p>Obstacles are {@link io.envrep.core.grid.CellState#OCCUPIED} cells, and {@link io.envrep.core.grid.CellState#UNKNOWN} ones unless
- * {@link UnknownCells#FREE} is asked for. Storage: one {@code int} per cell, the signed exact squared distance in
+ * <p>Obstacles are {@link io.envrep.core.grid.CellState#OCCUPIED} cells, and
+ * {@link io.envrep.core.grid.CellState#UNKNOWN} ones unless {@link UnknownCells#FREE} is asked for. Storage: one {@code int} per cell, the signed exact squared distance in
  * cells ({@link DistanceMetric#EUCLIDEAN}) or the signed distance in cells (brushfire metrics).
  *
  * <p>Equivalent seed/scipy computation (metres):
  * {@code sdf = edt(free) * res; sdf[occ] = -(edt(occ) * res)[occ]} with
- * {@code edt = scipy.ndimage.distance_transform_edt}. O(rows * cols) time (two transforms). Safe to query from many
- * threads.
+ * {@code edt = scipy.ndimage.distance_transform_edt}. O(rows * cols) time: the two transforms row by row in one
+ * pass into the one field for the CENTER convention with the Euclidean metric, two transforms into two fields
+ * otherwise (4 more bytes per cell while they are computed). Safe to query from many threads.
  */
 public final class SignedDistanceField {
 
@@ -113,7 +114,6 @@ public final class SignedDistanceField {
         }
         int[] in = new int[g.cellCount()];
         if (convention == SdfConvention.BOUNDARY) {
-            DistanceKernels.requireBorderFits(g.rows(), g.cols());
             DistanceKernels.quadrupledSquaredBorder(codes, g.rows(), g.cols(), obstacle, out, pool);
             DistanceKernels.quadrupledSquaredBorder(codes, g.rows(), g.cols(), free, in, pool);
         } else {

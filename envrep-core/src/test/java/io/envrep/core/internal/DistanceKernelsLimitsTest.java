@@ -11,12 +11,12 @@ import org.junit.jupiter.api.Test;
 class DistanceKernelsLimitsTest {
 
     @Test
-    void manhattan_rowsPlusColsAbove2To28_isRefusedWithSize() {
-        assertDoesNotThrow(() -> DistanceKernels.requireFits(DistanceMetric.MANHATTAN, 1, (1 << 28) - 1));
+    void manhattan_rowsPlusColsAbove2To29_isRefusedWithSize() {
+        assertDoesNotThrow(() -> DistanceKernels.requireFits(DistanceMetric.MANHATTAN, 1, (1 << 29) - 1));
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
-                () -> DistanceKernels.requireFits(DistanceMetric.MANHATTAN, 2, 1 << 28));
-        assertEquals("grid of 2 x 268435456 cells is too large for the Manhattan kernel: rows + cols must be <= "
-                + "268435456, got 268435458", e.getMessage());
+                () -> DistanceKernels.requireFits(DistanceMetric.MANHATTAN, 2, 1 << 29));
+        assertEquals("grid of 2 x 536870912 cells is too large for the Manhattan kernel: rows + cols must be <= "
+                + "536870912, got 536870914", e.getMessage());
     }
 
     @Test
