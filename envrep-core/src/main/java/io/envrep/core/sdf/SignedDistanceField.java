@@ -23,8 +23,9 @@ import java.util.concurrent.ForkJoinPool;
  * {@code -Infinity} everywhere.
  *
  * <p>Obstacles are {@link io.envrep.core.grid.CellState#OCCUPIED} cells, and
- * {@link io.envrep.core.grid.CellState#UNKNOWN} ones unless {@link UnknownCells#FREE} is asked for. Storage: one {@code int} per cell, the signed exact squared distance in
- * cells ({@link DistanceMetric#EUCLIDEAN}) or the signed distance in cells (brushfire metrics).
+ * {@link io.envrep.core.grid.CellState#UNKNOWN} ones unless {@link UnknownCells#FREE} is asked for. Storage: one
+ * {@code int} per cell, the signed exact squared distance in cells ({@link DistanceMetric#EUCLIDEAN}) or the signed
+ * distance in cells (brushfire metrics).
  *
  * <p>Equivalent seed/scipy computation (metres):
  * {@code sdf = edt(free) * res; sdf[occ] = -(edt(occ) * res)[occ]} with
