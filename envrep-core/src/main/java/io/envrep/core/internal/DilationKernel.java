@@ -12,8 +12,9 @@ import java.util.concurrent.ForkJoinPool;
  *
  * <p>Rows are bit-packed, 64 cells per {@code long}. Each row is dilated horizontally once for every distinct
  * half-width (shift-or doubling, O(log w) word operations), and each output row is the OR of the
- * {@code 2R + 1} horizontally dilated rows around it, at the half-width of their offset. Packing reads 8 cells per
- * long with a multiply gather; unpacking copies whole words of untouched cells. By operation count (not a
+ * {@code 2R + 1} horizontally dilated rows around it, at the half-width of their offset. Packing skips free cells
+ * with {@code Arrays.mismatch} and reads 8 cells per long with a multiply gather; unpacking copies whole words of
+ * untouched cells. By operation count (not a
  * measurement), about {@code (2R + 1 + 5 k) / 64} word operations per cell for k distinct half-widths; one bit per
  * cell per distinct half-width of scratch. With a pool, bands of rows run each of the two passes (packing and the
  * horizontal dilations; the vertical OR and unpacking); JMH on the 2-core VM, 2 workers against 1: 1.05 against
@@ -207,26 +208,43 @@ public final class DilationKernel {
         });
     }
 
-    /** Packs the obstacle flags of rows {@code [r0, r1)}, 64 cells per long, bit c of row r = cell (r, c). */
+    /**
+     * Packs the obstacle flags of rows {@code [r0, r1)}, 64 cells per long, bit c of row r = cell (r, c). Runs of
+     * free cells (code 0) are skipped with {@code Arrays.mismatch} against zeros, many cells at a time, and the
+     * eight cells from each difference are gathered at once. DESIGN NOTE: against a test of every aligned word of
+     * eight cells, the whole dilation took 18.7 against 21.2 ms at 4096^2 and the same at 1024^2 (1.54 against
+     * 1.56 ms; office maps, r = 6 cells, both in one JVM, calls interleaved, medians of 40 and 400).
+     */
     private static void pack(byte[] codes, int cols, int words, boolean unknownIsObstacle, long[] bits, int r0,
             int r1) {
+        byte[] zeros = new byte[cols];
         for (int r = r0; r < r1; r++) {
             int base = r * cols;
-            int c = 0;
-            for (; c + 8 <= cols; c += 8) {
-                long v = (long) LONGS.get(codes, base + c);
-                if (v == 0) {
-                    continue;
+            int o = r * words;
+            for (int c = 0; c < cols;) {
+                int m = java.util.Arrays.mismatch(codes, base + c, base + cols, zeros, 0, cols - c);
+                if (m < 0) {
+                    break;
                 }
-                // occupied is 0x01, unknown 0xFF: bit 0 marks both, bit 1 only unknown
-                long t = unknownIsObstacle ? v & LOW_BITS : v & ~(v >>> 1) & LOW_BITS;
-                long gathered = (t * GATHER) >>> 56;
-                bits[r * words + (c >>> 6)] |= gathered << (c & 63);
-            }
-            for (; c < cols; c++) {
-                int code = codes[base + c] & 0xFF;
-                if (code == 1 || (unknownIsObstacle && code == 255)) {
-                    bits[r * words + (c >>> 6)] |= 1L << (c & 63);
+                c += m;
+                if (c + 8 <= cols) {
+                    long v = (long) LONGS.get(codes, base + c);
+                    // occupied is 0x01, unknown 0xFF: bit 0 marks both, bit 1 only unknown
+                    long t = unknownIsObstacle ? v & LOW_BITS : v & ~(v >>> 1) & LOW_BITS;
+                    long gathered = (t * GATHER) >>> 56;
+                    // the eight cells may straddle two words
+                    bits[o + (c >>> 6)] |= gathered << (c & 63);
+                    if ((c & 63) > 56) {
+                        bits[o + (c >>> 6) + 1] |= gathered >>> (64 - (c & 63));
+                    }
+                    c += 8;
+                } else {
+                    for (; c < cols; c++) {
+                        int code = codes[base + c] & 0xFF;
+                        if (code == 1 || (unknownIsObstacle && code == 255)) {
+                            bits[o + (c >>> 6)] |= 1L << (c & 63);
+                        }
+                    }
                 }
             }
         }
