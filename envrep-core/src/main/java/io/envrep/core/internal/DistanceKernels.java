@@ -1003,7 +1003,8 @@ public final class DistanceKernels {
      * The mean run length, in cells per column where g may change, from which the L1 row pass goes by runs. DESIGN
      * NOTE: by runs, the sequential L1 of the office maps took 49 against 64 ms at 4096^2 (runs of about 70 cells)
      * but 5.0-5.2 against 4.5-4.7 ms at 1024^2 (about 18 cells, too short for the vectorised part of the loops);
-     * stand-alone medians, pairs in alternation.
+     * stand-alone medians, pairs in alternation. Interleaved in one JVM at 1024^2, by runs everywhere took 2.97-3.11
+     * against 2.84-2.96 ms, and thresholds of 8 and 16 cells were no better than 32.
      */
     private static final int LONG_RUN = 32;
 
