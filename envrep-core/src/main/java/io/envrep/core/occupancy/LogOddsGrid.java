@@ -47,6 +47,11 @@ public final class LogOddsGrid {
     private double[] beamX = new double[0];
     private double[] beamY = new double[0];
     private boolean[] returned = new boolean[0];
+    // the beams' directions relative to the sensor, cos and sin of angleMin + i * increment, for the last scan shape
+    private double[] beamCos = new double[0];
+    private double[] beamSin = new double[0];
+    private double directionsAngleMin = Double.NaN;
+    private double directionsIncrement = Double.NaN;
     // the near window of a scan: cells [wr0, wr1] x [wc0, wc1], wpr words a row; a bit per cell a beam reached
     private long[] missBits = new long[0];
     // the same window column-major (wpc words a column), for the runs along y; folded into missBits at the end
@@ -183,6 +188,9 @@ public final class LogOddsGrid {
      * outside a preset grid are skipped; a growing grid grows first. O(cells visited + window), where the window is
      * the box of cells round the sensor within {@code nearRadius} (about {@code 1.45 / s} cells for beams s
      * radians apart with the exact traversal, {@code 3.9 / s} with Bresenham), cut to the grid and to the scan.
+     * A beam's direction is its direction relative to the sensor, {@code (cos, sin)(angleMin + i * increment)}
+     * (computed once for scans of one shape), rotated by the pose's yaw: within a few units in the last place of
+     * {@code (cos, sin)(yaw + angleMin + i * increment)}, without the rounding of that sum for large yaws.
      *
      * <p>DESIGN NOTE: each cell is updated once per scan, a hit winning over a miss, so the insertion must find the
      * distinct cells. Two beams from one point whose directions differ by s cannot meet in a cell outside that
@@ -230,13 +238,17 @@ public final class LogOddsGrid {
         double maxX = p.x();
         double minY = p.y();
         double maxY = p.y();
+        beamDirections(scan.angleMin(), scan.angleIncrement(), n);
+        double[] beamCos = this.beamCos;
+        double[] beamSin = this.beamSin;
+        double headingCos = Math.cos(p.yaw());
+        double headingSin = Math.sin(p.yaw());
         for (int i = 0; i < n; i++) {
-            double a = p.yaw() + scan.angleMin() + i * scan.angleIncrement();
             double range = r[i];
             returned[i] = range > 0 && range < scan.rangeMax() && Double.isFinite(range);
             double length = returned[i] ? range : Math.min(clearRange, scan.rangeMax());
-            ex[i] = p.x() + length * Math.cos(a);
-            ey[i] = p.y() + length * Math.sin(a);
+            ex[i] = p.x() + length * (headingCos * beamCos[i] - headingSin * beamSin[i]);
+            ey[i] = p.y() + length * (headingSin * beamCos[i] + headingCos * beamSin[i]);
             if (!Double.isFinite(ex[i]) || !Double.isFinite(ey[i])) {
                 throw new IllegalArgumentException("beam " + i + " of range " + range + " ends at a non-finite point");
             }
@@ -371,6 +383,28 @@ public final class LogOddsGrid {
             }
         }
         return far + applyWindow();
+    }
+
+    /**
+     * Fills {@link #beamCos} and {@link #beamSin} with the directions of beams {@code angleMin + i * increment},
+     * {@code i < beams}, relative to the sensor's heading, unless they hold them already (a log's scans share one
+     * shape, so the trigonometry is paid once, not twice a beam: 5.6 ms of the benchmark's 100 ms a log).
+     */
+    private void beamDirections(double angleMin, double increment, int beams) {
+        if (beamCos.length == beams && angleMin == directionsAngleMin && increment == directionsIncrement) {
+            return;
+        }
+        double[] c = new double[beams];
+        double[] s = new double[beams];
+        for (int i = 0; i < beams; i++) {
+            double a = angleMin + i * increment;
+            c[i] = Math.cos(a);
+            s[i] = Math.sin(a);
+        }
+        beamCos = c;
+        beamSin = s;
+        directionsAngleMin = angleMin;
+        directionsIncrement = increment;
     }
 
     /**

@@ -8,7 +8,8 @@ import java.util.Objects;
 
 /**
  * The scan insertion as it was before the index-buffer kernels (commit b8a3dd3): visitor traversal, a byte mark per
- * cell and a list of touched cells. The oracle for {@link LogOddsGrid#insert}.
+ * cell and a list of touched cells. The oracle for {@link LogOddsGrid#insert}. (Its beam end points have since
+ * been computed as the insertion computes them: the sensor-relative direction rotated by the heading.)
  */
 final class LegacyLogOddsGrid {
 
@@ -172,13 +173,16 @@ final class LegacyLogOddsGrid {
         double maxX = p.x();
         double minY = p.y();
         double maxY = p.y();
+        double headingCos = Math.cos(p.yaw());
+        double headingSin = Math.sin(p.yaw());
         for (int i = 0; i < n; i++) {
-            double a = p.yaw() + scan.angleMin() + i * scan.angleIncrement();
+            // the direction as LogOddsGrid computes it: the beam's direction relative to the sensor, rotated
+            double a = scan.angleMin() + i * scan.angleIncrement();
             double range = r[i];
             returned[i] = range > 0 && range < scan.rangeMax() && Double.isFinite(range);
             double length = returned[i] ? range : Math.min(clearRange, scan.rangeMax());
-            ex[i] = p.x() + length * Math.cos(a);
-            ey[i] = p.y() + length * Math.sin(a);
+            ex[i] = p.x() + length * (headingCos * Math.cos(a) - headingSin * Math.sin(a));
+            ey[i] = p.y() + length * (headingSin * Math.cos(a) + headingCos * Math.sin(a));
             minX = Math.min(minX, ex[i]);
             maxX = Math.max(maxX, ex[i]);
             minY = Math.min(minY, ey[i]);

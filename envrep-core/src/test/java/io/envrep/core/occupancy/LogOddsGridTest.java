@@ -104,6 +104,54 @@ class LogOddsGridTest {
     }
 
     @Test
+    void insert_beamsEndWhereYawPlusAnglePoints_forLargeYawsAndChangingScanShapes() {
+        // end points at least 0.05 cells from every cell border, so the few ulps by which the insertion's rotated
+        // directions may differ from cos/sin of the summed angle cannot move them; the shapes alternate, so the
+        // cached directions must follow the scan shape (one grid, each scan in a block of 100 columns of its own)
+        java.util.Random random = new java.util.Random(20261213L);
+        LogOddsGrid g = LogOddsGrid.of(GridGeometry.of(101, 2401, 1.0), SensorModel.OCTOMAP);
+        double[] yaws = {0, 1.0, -2.5, Math.PI, 1e4 + 0.3, -3e5};
+        for (int k = 0; k < 24; k++) {
+            double yaw = yaws[k % yaws.length];
+            // three shapes; the first and the last differ only in angleMin
+            double angleMin = new double[] {-Math.PI / 2, -2.0, -Math.PI / 4}[k % 3];
+            double increment = k % 3 == 1 ? 0.05 : Math.PI / 180;
+            int beams = k % 3 == 1 ? 61 : 180;
+            double x = 50.5 + 100 * k;
+            double y = 50.5;
+            float[] ranges = new float[beams];
+            java.util.Set<Long> expected = new java.util.HashSet<>();
+            for (int i = 0; i < beams; i++) {
+                double a = yaw + angleMin + i * increment;
+                float r;
+                double ex;
+                double ey;
+                do {
+                    r = (float) (5 + 40 * random.nextDouble());
+                    ex = x + r * Math.cos(a);
+                    ey = y + r * Math.sin(a);
+                } while (Math.abs(ex - Math.rint(ex)) < 0.05 || Math.abs(ey - Math.rint(ey)) < 0.05);
+                ranges[i] = r;
+                expected.add(((long) Math.floor(ey) << 32) | (long) Math.floor(ex));
+            }
+            g.insert(new LaserScan(new Pose2D(x, y, yaw), angleMin, increment, ranges, 60), 0,
+                    RayTracer.Traversal.EXACT);
+            java.util.Set<Long> hitCells = new java.util.HashSet<>();
+            for (int row = 0; row < 101; row++) {
+                for (int col = 100 * k; col < 100 * k + 101; col++) {
+                    if (g.logOdds(row, col) > 0) {
+                        hitCells.add(((long) row << 32) | col);
+                    }
+                }
+            }
+            java.util.Set<Long> wrong = new java.util.HashSet<>(hitCells);
+            wrong.removeAll(expected);
+            assertEquals(expected.size(), hitCells.size(), "hit cells of scan " + k + ", yaw " + yaw);
+            assertTrue(wrong.isEmpty(), "scan " + k + ", yaw " + yaw + ": " + wrong.size() + " unexpected hit cells");
+        }
+    }
+
+    @Test
     void growingGrid_growsToHoldEveryScan_andKeepsWhatItHad() {
         LogOddsGrid g = LogOddsGrid.growing(0.1, SensorModel.OCTOMAP);
         g.insert(new LaserScan(new Pose2D(0, 0, 0), 0, 1, new float[] {2.05f}, 30), 0, RayTracer.Traversal.EXACT);
