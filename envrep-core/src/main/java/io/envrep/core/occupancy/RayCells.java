@@ -58,7 +58,10 @@ final class RayCells {
      * ms; 52-57 ms with the merge this replaced, which found each rank from an estimate corrected against an array of
      * the major crossings (30 ms of that to fill the array); 55-83 ms with the crossings of a correction computed on
      * the fly from a table of binades. (Earlier, in a CPU-time harness, insertion ran at 34 M updates/s with the
-     * recurrence and 42 M with that merge.)
+     * recurrence and 42 M with that merge.) The floor by a conversion and the tolerance test by one comparison
+     * took 16.9-17.2 against 20.4-20.5 ms (interleaved in one JVM, medians of 60), against {@code Math.floor}, a
+     * clamp of t to {@code [-0.5, m + 0.5]} and two comparisons; the results are the same but for rays refused
+     * where t is within the tolerance of -1 (start on a corner), which go cell by cell.
      *
      * @param x0     start, columns
      * @param y0     start, rows
@@ -92,19 +95,19 @@ final class RayCells {
         // the minor crossing distances, rounded step by step as the recurrence rounds them
         double u = xMajor ? ny : nx;
         double tolerance = 0x1p-47 * ((double) m + q + 4);
-        double last = m + 0.5;
+        double half = 0.5 - tolerance;
         for (int j = 0; j < q; j++) {
             double t = u * weight * inverse - start;
             u = u + 1;
-            // (compares, not Math.min and max: their NaN and -0 rules cost 10 of 28 ms on the benchmark's beams)
-            double c = t < -0.5 ? -0.5 : t > last ? last : t;
-            double whole = Math.floor(c);
-            double fraction = c - whole;
-            if (!(fraction > tolerance && fraction < 1 - tolerance)) {
+            // floor(t) + 1 where t + 1 > 0 and does not round to an integer; otherwise the fraction is negative or
+            // within the tolerance of an integer, and the ray is refused below (t >= -1 up to rounding: the minor
+            // crossing is not before the start)
+            long above = (long) (t + 1);
+            double fraction = t - (above - 1);
+            if (!(Math.abs(fraction - 0.5) < half)) {
                 return -1;
             }
-            int rank = (int) whole + 1;
-            breaks[j + 1] = rank < m ? rank : m;
+            breaks[j + 1] = above < m ? (int) above : m;
         }
         return q;
     }
