@@ -1004,7 +1004,9 @@ public final class DistanceKernels {
      * NOTE: by runs, the sequential L1 of the office maps took 49 against 64 ms at 4096^2 (runs of about 70 cells)
      * but 5.0-5.2 against 4.5-4.7 ms at 1024^2 (about 18 cells, too short for the vectorised part of the loops);
      * stand-alone medians, pairs in alternation. Interleaved in one JVM at 1024^2, by runs everywhere took 2.97-3.11
-     * against 2.84-2.96 ms, and thresholds of 8 and 16 cells were no better than 32.
+     * against 2.84-2.96 ms, and thresholds of 8 and 16 cells were no better than 32. (Output as {@code char}, 2
+     * bytes a cell, to halve the allocation and the stores: 4.5 against 4.0 ms at 1024^2 with the allocation,
+     * interleaved; slower.)
      */
     private static final int LONG_RUN = 32;
 
