@@ -243,5 +243,27 @@ class LogOddsGridTest {
                 10), -1, RayTracer.Traversal.EXACT));
         assertThrows(IllegalArgumentException.class, () -> g.toGrid(0.4, 0.6));
         assertThrows(IllegalArgumentException.class, () -> LogOddsGrid.growing(0, SensorModel.OCTOMAP));
+        assertThrows(IllegalArgumentException.class, () -> g.update(0, 0, Float.NaN));
+        assertThrows(IllegalArgumentException.class, () -> g.update(0, 0, Float.NEGATIVE_INFINITY));
+        assertTrue(Float.isNaN(g.logOdds(0, 0)), "a refused update leaves the cell unobserved");
+    }
+
+    @Test
+    void update_byZero_observesTheCellAtThePrior_andNeverObservedCellsReadAsNaN() {
+        LogOddsGrid g = LogOddsGrid.of(GridGeometry.of(1, 3, 1.0), SensorModel.OCTOMAP);
+        g.update(0, 0, -0.0f);
+        g.update(0, 1, 0.0f);
+        for (int c = 0; c < 2; c++) {
+            assertEquals(0, Float.floatToRawIntBits(g.logOdds(0, c)), "observed at +0.0, col " + c);
+            assertEquals(0.5, g.probability(0, c));
+            assertEquals(CellState.OCCUPIED, g.toGrid().state(0, c), "OctoMap's rule: l >= 0 is occupied");
+            assertEquals(50, g.toRosValues().value(0, c));
+        }
+        assertTrue(Float.isNaN(g.logOdds(0, 2)));
+        assertEquals(0.5, g.probability(0, 2));
+        assertEquals(CellState.UNKNOWN, g.toGrid().state(0, 2));
+        assertEquals(CellState.UNKNOWN, g.toGrid(0.65, 0.196).state(0, 2));
+        assertEquals(-1, g.toRosValues().value(0, 2));
+        assertEquals(GridGeometry.of(1, 2, 1.0), g.trimmed(0).geometry(), "the unobserved cell is cut");
     }
 }
