@@ -485,15 +485,18 @@ public final class LogOddsGrid {
         return farCells;
     }
 
-    /** A miss in {@code count} cells from {@code from}, {@code stride} apart (cells outside the window). */
+    /**
+     * A miss in {@code count} cells from {@code from}, {@code stride} apart (cells outside the window). A miss only
+     * lowers a value within the bounds (fl is monotone), so only the lower bound is tested; likewise only the upper
+     * one for a hit.
+     */
     private void missRun(int from, int count, int stride) {
         float[] lo = logOdds;
         float d = miss;
         float lower = min;
-        float upper = max;
         for (int i = 0, k = from; i < count; i++, k += stride) {
             float l = lo[k] + d;
-            lo[k] = l < lower ? lower : l > upper ? upper : l;
+            lo[k] = l < lower ? lower : l;
         }
     }
 
@@ -612,7 +615,7 @@ public final class LogOddsGrid {
             }
             int c = touched[k];
             float l = lo[c] + hit;
-            lo[c] = l < lower ? lower : l > upper ? upper : l;
+            lo[c] = l > upper ? upper : l;
             updates++;
         }
         for (int r = wr0, k = 0; r <= wr1; r++) {
@@ -632,7 +635,7 @@ public final class LogOddsGrid {
                     for (; m != 0; m &= m - 1) {
                         int c = at + Long.numberOfTrailingZeros(m);
                         float l = lo[c] + miss;
-                        lo[c] = l < lower ? lower : l > upper ? upper : l;
+                        lo[c] = l < lower ? lower : l;
                     }
                 }
             }
