@@ -452,26 +452,15 @@ public final class LogOddsGrid {
         int minorStride = xMajor ? stepY * cols : stepX;
         int start = startRow * cols + startCol;
         int lastNear = Math.min(q, minorLast);
-        int j = 0;
-        int farFrom = q + 1;
-        for (; j <= lastNear; j++) {
-            int lo = breaks[j];
-            int hi = breaks[j + 1] - gap;
-            int nearHi = Math.min(hi, majorLast);
-            if (lo <= nearHi) {
-                int a = majorStart + stepMajor * lo;
-                int b = majorStart + stepMajor * nearHi;
-                setBits(bits, (minorStart + stepMinor * j) * lineWords, Math.min(a, b), Math.max(a, b));
-            }
-            if (hi > majorLast) {
-                farFrom = Math.max(lo, majorLast + 1);
-                break;
-            }
-        }
+        int lineAt = minorStart * lineWords;
+        int lineStep = stepMinor * lineWords;
+        int j = stepMajor > 0 ? nearRuns(breaks, lastNear, gap, majorStart, majorLast, bits, lineAt, lineStep, true)
+                : nearRuns(breaks, lastNear, gap, majorStart, majorLast, bits, lineAt, lineStep, false);
         int farCells = 0;
         if (j <= q) {
-            // the rest is outside the window: run j from farFrom (or its start), runs after it whole
-            int from = j <= lastNear ? farFrom : breaks[j];
+            // the rest is outside the window: run j from where it leaves the window (or its start), runs after it
+            // whole
+            int from = j <= lastNear ? Math.max(breaks[j], majorLast + 1) : breaks[j];
             for (; j <= q; j++) {
                 int hi = breaks[j + 1] - gap - (farHit && j == q ? 1 : 0);
                 int count = hi - from + 1;
@@ -483,6 +472,35 @@ public final class LogOddsGrid {
             }
         }
         return farCells;
+    }
+
+    /**
+     * Sets the window bits of the runs {@code 0 .. lastNear} while they lie in the window's major range; returns
+     * the first run that leaves it, or {@code lastNear + 1}. {@code up}, whether the major offsets grow along the
+     * beam, is a constant at each call, so C2 compiles the loop once for each direction, without the products and
+     * the ordering of the two ends per run (DESIGN NOTE: 93.5-95.8 against 100.9-103.5 ms a log exact, 87.1-87.7
+     * against 96.1-97.2 ms Bresenham, the jars in alternation, medians of 40; interleaved in one JVM, one loop
+     * that tests the direction per run gained a third of that).
+     */
+    private static int nearRuns(int[] breaks, int lastNear, int gap, int majorStart, int majorLast, long[] bits,
+            int lineAt, int lineStep, boolean up) {
+        int j = 0;
+        for (int line = lineAt; j <= lastNear; j++, line += lineStep) {
+            int lo = breaks[j];
+            int hi = breaks[j + 1] - gap;
+            int nearHi = Math.min(hi, majorLast);
+            if (lo <= nearHi) {
+                if (up) {
+                    setBits(bits, line, majorStart + lo, majorStart + nearHi);
+                } else {
+                    setBits(bits, line, majorStart - nearHi, majorStart - lo);
+                }
+            }
+            if (hi > majorLast) {
+                break;
+            }
+        }
+        return j;
     }
 
     /**
