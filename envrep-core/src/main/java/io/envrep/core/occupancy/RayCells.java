@@ -17,6 +17,10 @@ package io.envrep.core.occupancy;
  */
 final class RayCells {
 
+    /** {@code 1.5 * 2^52}: adding it rounds a double of magnitude below {@code 2^51} to an integer. */
+    private static final double ROUNDING = 0x1.8p52;
+    private static final long ROUNDING_BITS = Double.doubleToRawLongBits(ROUNDING);
+
     private RayCells() {
     }
 
@@ -61,7 +65,9 @@ final class RayCells {
      * recurrence and 42 M with that merge.) The floor by a conversion and the tolerance test by one comparison
      * took 16.9-17.2 against 20.4-20.5 ms (interleaved in one JVM, medians of 60), against {@code Math.floor}, a
      * clamp of t to {@code [-0.5, m + 0.5]} and two comparisons; the results are the same but for rays refused
-     * where t is within the tolerance of -1 (start on a corner), which go cell by cell.
+     * where t is within the tolerance of -1 (start on a corner), which go cell by cell. The floor by rounding
+     * against {@code 1.5 * 2^52} (no conversion between double and long, whose false dependencies chain the
+     * iterations): 15.8-16.4 against 18.9-19.0 ms (21.6-22.2 against 24.7-24.9 in a noisier run), the same runs.
      *
      * @param x0     start, columns
      * @param y0     start, rows
@@ -99,14 +105,15 @@ final class RayCells {
         for (int j = 0; j < q; j++) {
             double t = u * weight * inverse - start;
             u = u + 1;
-            // floor(t) + 1 where t + 1 > 0 and does not round to an integer; otherwise the fraction is negative or
-            // within the tolerance of an integer, and the ray is refused below (t >= -1 up to rounding: the minor
-            // crossing is not before the start)
-            long above = (long) (t + 1);
-            double fraction = t - (above - 1);
+            // y holds k = round(t - 1/2) in its low bits (|t| < 2^51), so k = floor(t) unless t is within rounding
+            // of an integer; then the fraction t - k is not inside (tolerance, 1 - tolerance) and the ray is
+            // refused. t >= -1 (the crossing distance u is >= 0 and start <= 1), so an accepted k is >= -1.
+            double y = (t - 0.5) + ROUNDING;
+            double fraction = t - (y - ROUNDING);
             if (!(Math.abs(fraction - 0.5) < half)) {
                 return -1;
             }
+            long above = Double.doubleToRawLongBits(y) - ROUNDING_BITS + 1;
             breaks[j + 1] = above < m ? (int) above : m;
         }
         return q;
