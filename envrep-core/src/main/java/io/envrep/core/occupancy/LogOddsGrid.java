@@ -34,8 +34,8 @@ public final class LogOddsGrid {
      * no test for it, and which no update makes ({@code x + d} is -0.0 only if x and d both are, and the deltas and
      * clamp bounds are never -0.0). The public view ({@link #logOdds}) shows it as NaN.
      *
-     * <p>DESIGN NOTE: this replaced NaN and a test {@code l != l} before every update, whose branch waits for the
-     * cell's load (a cache miss for most updates outside the near window): 103.6 against 108.6 ms a log (exact)
+     * <p>DESIGN NOTE: this replaced NaN and a test {@code l != l} before every update, a branch on the value just
+     * loaded (for a cell outside the near window, often from far in memory): 103.6 against 108.6 ms a log (exact)
      * and 97.2 against 103.2 ms (Bresenham) on the benchmark, both in one JVM with the logs interleaved (medians of
      * 40), the same cells.
      */

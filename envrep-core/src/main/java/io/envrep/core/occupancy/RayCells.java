@@ -65,9 +65,9 @@ final class RayCells {
      * recurrence and 42 M with that merge.) The floor by a conversion and the tolerance test by one comparison
      * took 16.9-17.2 against 20.4-20.5 ms (interleaved in one JVM, medians of 60), against {@code Math.floor}, a
      * clamp of t to {@code [-0.5, m + 0.5]} and two comparisons; the results are the same but for rays refused
-     * where t is within the tolerance of -1 (start on a corner), which go cell by cell. The floor by rounding
-     * against {@code 1.5 * 2^52} (no conversion between double and long, whose false dependencies chain the
-     * iterations): 15.8-16.4 against 18.9-19.0 ms (21.6-22.2 against 24.7-24.9 in a noisier run), the same runs.
+     * where t is within the tolerance of -1 (start on a corner), which go cell by cell. Then the floor by
+     * rounding against {@code 1.5 * 2^52}, with no conversion between double and long: 15.8-16.4 against
+     * 18.9-19.0 ms (21.6-22.2 against 24.7-24.9 in a noisier run), the same runs.
      *
      * @param x0     start, columns
      * @param y0     start, rows
