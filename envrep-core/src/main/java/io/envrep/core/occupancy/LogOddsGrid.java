@@ -755,12 +755,22 @@ public final class LogOddsGrid {
         GridGeometry grown = new GridGeometry((int) rows, (int) cols, res, new Pose2D(
                 geometry.origin().x() + newC0 * res, geometry.origin().y() + newR0 * res, 0.0));
         float[] values = new float[grown.cellCount()];
-        Arrays.fill(values, UNKNOWN);
-        if (!empty) {
+        if (empty) {
+            Arrays.fill(values, UNKNOWN);
+        } else {
+            // the old cells at (top, left), each new cell written once: unknown round them
+            int top = (int) -newR0;
+            int left = (int) -newC0;
+            int width = (int) cols;
+            int oldCols = geometry.cols();
+            Arrays.fill(values, 0, top * width, UNKNOWN);
             for (int r = 0; r < geometry.rows(); r++) {
-                System.arraycopy(logOdds, r * geometry.cols(), values,
-                        (int) ((r - newR0) * cols - newC0), geometry.cols());
+                int at = (top + r) * width;
+                Arrays.fill(values, at, at + left, UNKNOWN);
+                System.arraycopy(logOdds, r * oldCols, values, at + left, oldCols);
+                Arrays.fill(values, at + left + oldCols, at + width, UNKNOWN);
             }
+            Arrays.fill(values, (top + geometry.rows()) * width, values.length, UNKNOWN);
         }
         geometry = grown;
         logOdds = values;
