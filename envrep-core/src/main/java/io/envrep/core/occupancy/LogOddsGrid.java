@@ -11,9 +11,9 @@ import java.util.Objects;
 
 /**
  * A mutable occupancy grid of log-odds {@code l = log(p / (1 - p))}, one float per cell; a cell never observed reads
- * as {@code NaN} ({@link #logOdds}) and counts as the prior p = 0.5, l = 0. Updates are the seed's additive Bayes rule (section 3):
- * {@code l += log(p(z | occ) / p(z | free))}, then clamping to the sensor model's bounds, exactly as OctoMap's
- * {@code updateNodeLogOdds}. Not thread-safe.
+ * as {@code NaN} ({@link #logOdds}) and counts as the prior p = 0.5, l = 0. Updates are the seed's additive Bayes
+ * rule (section 3): {@code l += log(p(z | occ) / p(z | free))}, then clamping to the sensor model's bounds, exactly
+ * as OctoMap's {@code updateNodeLogOdds}. Not thread-safe.
  *
  * <p>The grid is either preset from bounds ({@link #of(GridGeometry, SensorModel)}) or grows to fit the scans
  * inserted ({@link #growing(double, SensorModel)}: zero yaw, the origin moves in whole cells).
@@ -573,8 +573,9 @@ public final class LogOddsGrid {
      * <p>DESIGN NOTE: the column-major bits are folded in by transposing 64 x 64 blocks: Bresenham 78-85 ms a log
      * against 86-95 ms with a scattered OR per bit, exact unchanged (85-91 against 84-88 ms); blocks with fewer
      * than {@link #SPARSE_BLOCK} bits (about the cost of a transpose) still take an OR per bit: Bresenham medians
-     * 119-123 against 124-127 ms on a busier machine, three pairs (400 bits: 121-124 ms). A word of 64 misses takes one loop over consecutive values, others one bit at a time (the
-     * loop's exit mispredicts once a word). Runs of ones across a whole row, one loop each, were slower for
+     * 119-123 against 124-127 ms on a busier machine, three pairs (400 bits: 121-124 ms). A word of 64 misses
+     * takes one loop over consecutive values, others one bit at a time (the loop's exit mispredicts once a word).
+     * Runs of ones across a whole row, one loop each, were slower for
      * Bresenham, whose 8-connected lines leave holes that cut the rows into short runs: 106-126 ms against 106 ms
      * a log (exact 102-110 against 113-116 ms; medians of 40 in alternation on the loaded machine).
      *
@@ -778,10 +779,10 @@ public final class LogOddsGrid {
     }
 
     /**
-     * A preset copy cut to the box of the observed cells plus {@code marginCells} on
-     * every side, clipped to this grid, with the same cells at the same world positions (the origin moves by whole
-     * cells, along the yaw). A growing grid keeps up to half its size as unobserved margin (it grows geometrically);
-     * this drops it. A grid with no observed cell gives a 1 x 1 copy of its cell (0, 0). O(cells).
+     * A preset copy cut to the box of the observed cells plus {@code marginCells} on every side, clipped to this
+     * grid, with the same cells at the same world positions (the origin moves by whole cells, along the yaw). A
+     * growing grid keeps up to half its size as unobserved margin (it grows geometrically); this drops it. A grid
+     * with no observed cell gives a 1 x 1 copy of its cell (0, 0). O(cells).
      *
      * @param marginCells unobserved cells to keep round the box, {@code >= 0}
      * @return the copy
@@ -826,8 +827,8 @@ public final class LogOddsGrid {
         double dx = c0 * res;
         double dy = r0 * res;
         GridGeometry cut = new GridGeometry(r1 - r0 + 1, c1 - c0 + 1, res, new Pose2D(
-                o.x() + (o.yaw() == 0.0 ? dx : cos * dx - sin * dy), o.y() + (o.yaw() == 0.0 ? dy : sin * dx + cos * dy),
-                o.yaw()));
+                o.x() + (o.yaw() == 0.0 ? dx : cos * dx - sin * dy),
+                o.y() + (o.yaw() == 0.0 ? dy : sin * dx + cos * dy), o.yaw()));
         LogOddsGrid copy = new LogOddsGrid(cut, model, false);
         for (int r = r0; r <= r1; r++) {
             System.arraycopy(logOdds, r * cols + c0, copy.logOdds, (r - r0) * cut.cols(), cut.cols());
