@@ -142,7 +142,12 @@ final class ScansCommand implements Callable<Integer> {
             o.put("cell_updates", updates[0]);
             o.put("rows", g.rows());
             o.put("cols", g.cols());
-            o.put("origin", Map.of("x", g.origin().x(), "y", g.origin().y(), "yaw", g.origin().yaw()));
+            // (insertion order, as info --json: Map.of iterates in an order that changes from run to run)
+            Map<String, Object> origin = new LinkedHashMap<>();
+            origin.put("x", g.origin().x());
+            origin.put("y", g.origin().y());
+            origin.put("yaw", g.origin().yaw());
+            o.put("origin", origin);
             o.put("free", map.count(CellState.FREE));
             o.put("occupied", map.count(CellState.OCCUPIED));
             o.put("unknown", map.count(CellState.UNKNOWN));

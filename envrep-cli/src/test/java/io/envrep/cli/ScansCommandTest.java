@@ -63,6 +63,10 @@ class ScansCommandTest {
         assertEquals(0, r.code(), r.err());
         JsonNode j = new ObjectMapper().readTree(r.out());
         assertEquals(2, j.get("scans").asInt());
+        // a fixed key order, so that outputs diff cleanly from run to run
+        java.util.List<String> originKeys = new java.util.ArrayList<>();
+        j.get("origin").fieldNames().forEachRemaining(originKeys::add);
+        assertEquals(java.util.List.of("x", "y", "yaw"), originKeys, r.out());
         OccupancyGrid grid = RosMap.read(map).grid();
         // the room's inside is free, its right wall (x = 6) occupied where the beams hit it
         var inside = grid.geometry().worldToCell(new WorldPoint(3.0, 2.02)).orElseThrow();
