@@ -480,23 +480,30 @@ public final class LogOddsGrid {
      * beam, is a constant at each call, so C2 compiles the loop once for each direction, without the products and
      * the ordering of the two ends per run (DESIGN NOTE: 93.5-95.8 against 100.9-103.5 ms a log exact, 87.1-87.7
      * against 96.1-97.2 ms Bresenham, the jars in alternation, medians of 40; interleaved in one JVM, one loop
-     * that tests the direction per run gained a third of that).
+     * that tests the direction per run gained a third of that). Testing first whether the run leaves the window
+     * (no minimum, no emptiness test): 71.9-73.0 against 76.3-78.3 ms exact, 71.8-72.8 against 74.2-75.1 ms
+     * Bresenham.
      */
     private static int nearRuns(int[] breaks, int lastNear, int gap, int majorStart, int majorLast, long[] bits,
             int lineAt, int lineStep, boolean up) {
+        // (every run has a cell: breaks[j] <= breaks[j + 1] - gap)
         int j = 0;
         for (int line = lineAt; j <= lastNear; j++, line += lineStep) {
             int lo = breaks[j];
             int hi = breaks[j + 1] - gap;
-            int nearHi = Math.min(hi, majorLast);
-            if (lo <= nearHi) {
-                if (up) {
-                    setBits(bits, line, majorStart + lo, majorStart + nearHi);
-                } else {
-                    setBits(bits, line, majorStart - nearHi, majorStart - lo);
+            boolean last = hi > majorLast;
+            if (last) {
+                if (lo > majorLast) {
+                    break;
                 }
+                hi = majorLast;
             }
-            if (hi > majorLast) {
+            if (up) {
+                setBits(bits, line, majorStart + lo, majorStart + hi);
+            } else {
+                setBits(bits, line, majorStart - hi, majorStart - lo);
+            }
+            if (last) {
                 break;
             }
         }
