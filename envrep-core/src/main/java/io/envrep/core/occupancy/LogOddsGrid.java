@@ -31,8 +31,9 @@ public final class LogOddsGrid {
 
     /**
      * What a cell never observed holds inside: -0.0, which adds like the log-odds 0 of p = 0.5, so an update needs
-     * no test for it, and which no update makes ({@code x + d} is -0.0 only if x and d both are, and the deltas and
-     * clamp bounds are never -0.0). The public view ({@link #logOdds}) shows it as NaN.
+     * no test for it, and which no update makes ({@code x + d} is -0.0 only if x and d both are: the sensor model's
+     * deltas and bounds are never -0.0, and {@link #update} adds a caller's delta to +0.0 for an unknown cell). The
+     * public view ({@link #logOdds}) shows it as NaN.
      *
      * <p>DESIGN NOTE: this replaced NaN and a test {@code l != l} before every update, a branch on the value just
      * loaded (for a cell outside the near window, often from far in memory): 103.6 against 108.6 ms a log (exact)
@@ -84,7 +85,8 @@ public final class LogOddsGrid {
         this.model = Objects.requireNonNull(model, "model");
         this.geometry = geometry;
         this.growable = growable;
-        // (+ 0f: a -0.0 would make -0.0 from an unknown cell; log(1) is +0.0, but the model is the user's)
+        // (+ 0f turns a -0.0 into +0.0: SensorModel's validation and log(1) = +0.0 already exclude it; kept because an
+        // unknown cell plus -0.0 would stay unknown)
         this.hit = model.hitLogOdds() + 0f;
         this.miss = model.missLogOdds() + 0f;
         this.min = model.minLogOdds() + 0f;
@@ -208,7 +210,7 @@ public final class LogOddsGrid {
      * the box of cells round the sensor within {@code nearRadius} (about {@code 1.45 / s} cells for beams s
      * radians apart with the exact traversal, {@code 3.9 / s} with Bresenham), cut to the grid and to the scan.
      * A beam's direction is its direction relative to the sensor, {@code (cos, sin)(angleMin + i * increment)}
-     * (computed once for scans of one shape), rotated by the pose's yaw: within a few units in the last place of
+     * (computed once for scans of one shape), rotated by the pose's yaw: within about {@code 2^-52} (absolute) of
      * {@code (cos, sin)(yaw + angleMin + i * increment)}, without the rounding of that sum for large yaws.
      *
      * <p>DESIGN NOTE: each cell is updated once per scan, a hit winning over a miss, so the insertion must find the

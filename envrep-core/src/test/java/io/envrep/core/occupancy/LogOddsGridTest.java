@@ -113,10 +113,10 @@ class LogOddsGridTest {
         double[] yaws = {0, 1.0, -2.5, Math.PI, 1e4 + 0.3, -3e5};
         for (int k = 0; k < 24; k++) {
             double yaw = yaws[k % yaws.length];
-            // three shapes; the first and the last differ only in angleMin
-            double angleMin = new double[] {-Math.PI / 2, -2.0, -Math.PI / 4}[k % 3];
-            double increment = k % 3 == 1 ? 0.05 : Math.PI / 180;
-            int beams = k % 3 == 1 ? 61 : 180;
+            // four shapes: the third differs from the first only in angleMin, the fourth only in the increment
+            double angleMin = new double[] {-Math.PI / 2, -2.0, -Math.PI / 4, -Math.PI / 2}[k % 4];
+            double increment = new double[] {Math.PI / 180, 0.05, Math.PI / 180, Math.PI / 360}[k % 4];
+            int beams = k % 4 == 1 ? 61 : 180;
             double x = 50.5 + 100 * k;
             double y = 50.5;
             float[] ranges = new float[beams];
@@ -262,7 +262,9 @@ class LogOddsGridTest {
         assertTrue(Float.isNaN(g.logOdds(0, 2)));
         assertEquals(0.5, g.probability(0, 2));
         assertEquals(CellState.UNKNOWN, g.toGrid().state(0, 2));
-        assertEquals(CellState.UNKNOWN, g.toGrid(0.65, 0.196).state(0, 2));
+        // thresholds that put p = 0.5 in a class, so that an unknown cell read as l = 0 would show
+        assertEquals(CellState.UNKNOWN, g.toGrid(0.5, 0.1).state(0, 2));
+        assertEquals(CellState.OCCUPIED, g.toGrid(0.5, 0.1).state(0, 0));
         assertEquals(-1, g.toRosValues().value(0, 2));
         assertEquals(GridGeometry.of(1, 2, 1.0), g.trimmed(0).geometry(), "the unobserved cell is cut");
     }
