@@ -128,9 +128,7 @@ public final class DistanceKernels {
         Bands.run(pool, cols, COLUMN_BAND, (c0, c1) -> verticalDistances(codes, rows, cols, seed, out, c0, c1));
         if (!anyColumnHasSeed(out, 0, cols, none)) {
             java.util.Arrays.fill(out, NO_SEED);
-            if (features != null) {
-                java.util.Arrays.fill(features, -1);
-            }
+            java.util.Arrays.fill(features, -1);
             return;
         }
         Bands.run(pool, rows, Math.max(1, ROW_BAND_CELLS / cols),
@@ -744,13 +742,7 @@ public final class DistanceKernels {
      */
     private static void verticalDistances(byte[] codes, int rows, int cols, boolean[] seed, int[] out, int c0,
             int c1) {
-        verticalDistances(codes, rows, cols, seed, out, c0, c1, rows);
-    }
-
-    /** As above, with "no seed in this column" written as {@code none} ({@code >= rows}, far below overflow). */
-    private static void verticalDistances(byte[] codes, int rows, int cols, boolean[] seed, int[] out, int c0,
-            int c1, int none) {
-        downward(codes, rows, cols, seed, out, c0, c1, none);
+        downward(codes, rows, cols, seed, out, c0, c1, rows);
         for (int r = rows - 2; r >= 0; r--) {
             upwardRow(out, r, cols, c0, c1);
         }
