@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
 """Times scipy and OpenCV on the same inputs that envrep's JMH benchmarks read, and reports ratios.
 
-  peers.py time OUTDIR MAP.npy...       -> OUTDIR/peers.json (median of 5 runs after 1 warm-up)
+  peers.py time DIR MAP.npy...          -> DIR/peers.json (after 1 warm-up, the median of at least 5 runs and of
+                                           as many as fill 1 s, up to 200)
   peers.py fillpoly OUTDIR              -> OUTDIR/peers-geometry.json: cv2.fillPoly on OUTDIR/geometry/polygons.wkt,
                                            timed (median of 101 runs after 1 warm-up) and compared cell by cell with
                                            OUTDIR/geometry/envrep-center.npy
-  peers.py report OUTDIR --command CMD  -> joins OUTDIR/jmh-*.json with peers.json and OUTDIR/geometry-jmh.json
-                                           with peers-geometry.json (each part if present), prints and writes
-                                           report.md
+  peers.py report OUTDIR --command CMD  -> joins each round's OUTDIR/round-K/jmh-*.json with its peers.json
+                                           (the median of the rounds' ratios) and OUTDIR/geometry-jmh.json with
+                                           peers-geometry.json (each part if present), prints and writes report.md
 
 Maps: 2-D uint8, 1 = occupied, 0 = free, 0.05 m cells (written by io.envrep.bench.BenchMaps).
 Polygons and envrep's CENTER raster: written by io.envrep.bench.GeometryInputs (the GeometryBenchmark input).
@@ -32,19 +33,23 @@ import scipy
 from scipy import ndimage
 
 RES = 0.05   # metres per cell, as BenchMaps.RESOLUTION
-RUNS = 5     # timed runs per peer; the median is reported
+RUNS = 5     # timed runs per peer at least; the median is reported
+MIN_SECONDS = 1.0  # ... and as many more as fill this time (fast calls: a median of many, as JMH's 2 s iterations)
+MAX_RUNS = 200
 # The disc of DistanceBenchmark.inflateDisc: r = 0.30 m = 6 cells, open rule (dx*dx + dy*dy < 36): 13x13.
 _y, _x = np.mgrid[-6:7, -6:7]
 DISC = ((_x * _x + _y * _y) < 36).astype(np.uint8)
 
 
 def median_ms(fn, threads=None):
-    """Median wall time in ms of RUNS calls after one warm-up call; threads sets OpenCV's pool first."""
+    """Median wall time in ms, after one warm-up call, of at least RUNS calls and of as many more as fill
+    MIN_SECONDS (at most MAX_RUNS); threads sets OpenCV's pool first."""
     if threads is not None:
         cv2.setNumThreads(threads)
     fn()
     times = []
-    for _ in range(RUNS):
+    start = time.perf_counter()
+    while len(times) < RUNS or (len(times) < MAX_RUNS and time.perf_counter() - start < MIN_SECONDS):
         t0 = time.perf_counter()
         fn()
         times.append((time.perf_counter() - t0) * 1e3)
@@ -109,7 +114,7 @@ def time_map(path):
 
 
 def cmd_time(outdir, maps):
-    print(f"peers: median of {RUNS} runs after 1 warm-up, ms", flush=True)
+    print(f"peers: median of at least {RUNS} runs (and {MIN_SECONDS:g} s) after 1 warm-up, ms", flush=True)
     rows, warnings = [], []
     for path in maps:
         r, w = time_map(path)
@@ -233,36 +238,52 @@ def machine():
             f"opencv {cv2.__version__}"]
 
 
-def distance_lines(outdir):
-    with open(os.path.join(outdir, "peers.json")) as f:
+def read_round(directory):
+    """One round: {(map, method, threads): (envrep ms, peer ms, peer name)} and the peers' warnings. envrep's value
+    is the median of JMH's measured iterations (each the mean over its 2 s), the peer's the median of its runs."""
+    with open(os.path.join(directory, "peers.json")) as f:
         peers = json.load(f)
-    jmh = {}  # (map, method, threads) -> (score, error)
-    for path in sorted(glob.glob(os.path.join(outdir, "jmh-*.json"))):
+    jmh = {}
+    for path in sorted(glob.glob(os.path.join(directory, "jmh-*.json"))):
         with open(path) as f:
             for b in json.load(f):
                 key = (os.path.basename(b["params"]["map"]), b["benchmark"].rsplit(".", 1)[1],
                        int(b["params"]["threads"]))
-                jmh[key] = (b["primaryMetric"]["score"], b["primaryMetric"]["scoreError"])
-
-    lines = ["## Distance fields", "",
-             "Same .npy maps on both sides. envrep: JMH average time (± 99.9% error when JMH gives one); peers: median of "
-             f"{RUNS} runs after 1 warm-up. Ratio = envrep / peer: below 1 means envrep is faster.", ""]
-    lines += ["| map | envrep method | envrep threads | envrep ms | peer | peer threads | peer ms | ratio |",
-              "|---|---|---:|---:|---|---:|---:|---:|"]
-    missing = []
+                jmh[key] = float(np.median([v for fork in b["primaryMetric"]["rawData"] for v in fork]))
+    pairs = {}
     for p in peers["rows"]:
         # scipy (1 thread) and OpenCV 1 thread pair with envrep threads=1; OpenCV 2 threads with threads=2.
         key = (p["map"], p["peer_of"], p["threads"])
-        if key not in jmh:
-            missing.append(key)
+        pairs[(key, p["peer"])] = (jmh.get(key), p["ms"])
+    return pairs, peers["warnings"]
+
+
+def distance_lines(outdir):
+    rounds = sorted(glob.glob(os.path.join(outdir, "round-*")), key=lambda d: int(d.rsplit("-", 1)[1]))
+    read = [read_round(d) for d in rounds]
+    lines = ["## Distance fields", "",
+             f"Same .npy maps on both sides, {len(read)} round(s), each the peers and then JMH. Per round: envrep the "
+             "median of JMH's measured iterations, a peer the median of its runs (at least "
+             f"{RUNS} and {MIN_SECONDS:g} s after 1 warm-up), ratio = envrep / peer (below 1 envrep is faster). The "
+             "table gives the medians over the rounds and the range of the ratios.", ""]
+    lines += ["| map | envrep method | threads | envrep ms | peer | peer ms | ratio (median) | ratio range |",
+              "|---|---|---:|---:|---|---:|---:|---|"]
+    missing = []
+    for pair in (read[0][0] if read else {}):
+        (name, method, threads), peer = pair
+        values = [r[0].get(pair) for r in read]
+        if any(v is None or v[0] is None for v in values):
+            missing.append(pair)
             continue
-        score, err = jmh[key]
-        err = f" ± {err:.3f}" if isinstance(err, (int, float)) and err == err else ""  # JMH: "NaN" if < 3 iterations
-        lines.append(f"| {p['map']} | {p['peer_of']} | {p['threads']} | {score:.3f}{err} | {p['peer']} | "
-                     f"{p['threads']} | {p['ms']:.3f} | {score / p['ms']:.2f} |")
+        ours = [v[0] for v in values]
+        theirs = [v[1] for v in values]
+        ratios = [o / t for o, t in zip(ours, theirs)]
+        lines.append(f"| {name} | {method} | {threads} | {np.median(ours):.3f} | {peer} | {np.median(theirs):.3f} | "
+                     f"{np.median(ratios):.3f} | {min(ratios):.3f}-{max(ratios):.3f} |")
     lines.append("")
-    lines += [f"- no JMH score for {k}" for k in missing]
-    lines += [f"- {w}" for w in peers["warnings"]] or ["- peer correctness checks: all passed"]
+    lines += [f"- no JMH score for {k} in every round" for k in missing]
+    warnings = sorted({w for r in read for w in r[1]})
+    lines += [f"- {w}" for w in warnings] or ["- peer correctness checks: all passed"]
     return lines
 
 
@@ -300,7 +321,7 @@ def cmd_report(outdir, command):
     lines = ["# envrep vs scipy / OpenCV", "", f"Command: `{command}`", ""]
     lines += [f"- {m}" for m in machine()]
     lines.append("")
-    if os.path.exists(os.path.join(outdir, "peers.json")):
+    if glob.glob(os.path.join(outdir, "round-*", "peers.json")):
         lines += distance_lines(outdir) + [""]
     if os.path.exists(os.path.join(outdir, "peers-geometry.json")):
         lines += geometry_lines(outdir) + [""]
