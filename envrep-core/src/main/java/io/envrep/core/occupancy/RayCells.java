@@ -17,9 +17,8 @@ package io.envrep.core.occupancy;
  */
 final class RayCells {
 
-    /** {@code 1.5 * 2^52}: adding it rounds a double of magnitude below {@code 2^51} to an integer. */
-    private static final double ROUNDING = 0x1.8p52;
-    private static final long ROUNDING_BITS = Double.doubleToRawLongBits(ROUNDING);
+    /** The most major cells {@link #exactBreaks} takes: its fixed-point crossings stay below {@code 2^62}. */
+    static final int MAX_FIXED_CELLS = 1 << 29;
 
     private RayCells() {
     }
@@ -50,24 +49,36 @@ final class RayCells {
      * {@code breaks[q + 1] = m}, where m and q are the major and minor cell counts. O(q).
      *
      * <p>DESIGN NOTE: the recurrence ({@link #exactSequential}) decides each step from the previous one: a step is
-     * along the major axis iff {@code PX[a] < PY[b]}, {@code PX[a] = fl(X_a * w)} the a-th major crossing
-     * ({@code X_a} the start distance plus one a times, rounded as the recurrence rounds it, {@code w} the minor
-     * extent) and {@code PY[b]} the b-th minor one. So the minor crossing b starts its run at its rank
+     * along the major axis iff {@code PX[a] < PY[b]}, {@code PX[a] = fl(X_a * w)} the a-th major crossing ({@code X_a}
+     * the start distance plus one a times, rounded as the recurrence rounds it, {@code w} the minor extent) and
+     * {@code PY[b]} the b-th minor one. So the minor crossing b starts its run at its rank
      * {@code #{a < m : PX[a] < PY[b]}}, which is {@code ceil(t)} for {@code t = PY[b] / w - X_0} (clamped to
-     * {@code [0, m]}) unless t is within a rounding tolerance of an integer: {@code |X_a - (X_0 + a)| <= 2^-51 (a +
-     * 1)}, a product or quotient is off by a relative {@code 2^-52}, so {@code 2^-47 (m + q + 4)} bounds every
-     * error, and t farther than that from an integer decides every comparison as exact arithmetic would, strictly
-     * (no tie). Such a crossing (rare but for dyadic coordinates: a corner or a near-corner) makes the ray take
-     * {@link #exactSequential}. Measured on the benchmark's 163 800 beams (a stand-alone loop, median of 25): 16-18
-     * ms; 52-57 ms with the merge this replaced, which found each rank from an estimate corrected against an array of
-     * the major crossings (30 ms of that to fill the array); 55-83 ms with the crossings of a correction computed on
-     * the fly from a table of binades. (Earlier, in a CPU-time harness, insertion ran at 34 M updates/s with the
-     * recurrence and 42 M with that merge.) The floor by a conversion and the tolerance test by one comparison
-     * took 16.9-17.2 against 20.4-20.5 ms (interleaved in one JVM, medians of 60), against {@code Math.floor}, a
-     * clamp of t to {@code [-0.5, m + 0.5]} and two comparisons; the results are the same but for rays refused
-     * where t is within the tolerance of -1 (start on a corner), which go cell by cell. Then the floor by
-     * rounding against {@code 1.5 * 2^52}, with no conversion between double and long: 15.8-16.4 against
-     * 18.9-19.0 ms (21.6-22.2 against 24.7-24.9 in a noisier run), the same runs.
+     * {@code [0, m]}) unless t is within a rounding tolerance of an integer:
+     * {@code |X_a - (X_0 + a)| <= 2^-51 (a + 1)}, a product or quotient is off by a relative {@code 2^-52}, so
+     * {@code 2^-47 (m + q + 4)} bounds every error of t computed in floating point ({@code fl(Y_b W (1 / w)) - X_0},
+     * {@code Y_b} the minor crossings rounded as the recurrence rounds them, W the major extent), and t farther than
+     * that from an integer decides every comparison as exact arithmetic would, strictly (no tie). Such a crossing (rare
+     * but for dyadic coordinates: a corner or a near-corner) makes the ray take {@link #exactSequential}. The kernel
+     * computes t in fixed point, {@code T_b = T_0 + b D} with 32 fraction bits, {@code T_0} and {@code D = W / w}
+     * truncated and the sum exact. Against the floating-point t that adds, in units of {@code 2^-32}: below
+     * {@code b + 1} for the truncations, {@code (m + 2) 2^-20} for the rounding of D (since
+     * {@code (q - 1) D <= m + 2}), and {@code 3 (m + 2) 2^-19} for taking {@code Y_0 + b} for {@code Y_b} (they differ
+     * by at most {@code 2^-51 (b + 1)}, times D); a tolerance of {@code 2 q + 16 + (m + q + 8) / 2^12} units covers
+     * these and twice the floating-point bound. Rays of more than {@link #MAX_FIXED_CELLS} major cells (fixed point
+     * beyond {@code 2^62}) are refused. The loop has no floating-point operation: the breaks of the benchmark's beams
+     * took 13.0-13.4 against 14.9-15.1 ms with the floating-point t below (interleaved in one JVM, medians of 40), the
+     * whole insertion 80.8-82.1 against 83.0-83.9 ms a log (medians of 60), the same runs, and 12 M random rays (long,
+     * near the axes, on cell edges, dyadic) gave the cells of {@link #exactSequential} wherever taken. Earlier, for the
+     * floating-point t, measured on the benchmark's 163 800 beams (a stand-alone loop, median of 25): 16-18 ms; 52-57
+     * ms with the merge this replaced, which found each rank from an estimate corrected against an array of the major
+     * crossings (30 ms of that to fill the array); 55-83 ms with the crossings of a correction computed on the fly from
+     * a table of binades. (Earlier, in a CPU-time harness, insertion ran at 34 M updates/s with the recurrence and 42 M
+     * with that merge.) The floor by a conversion and the tolerance test by one comparison took 16.9-17.2 against
+     * 20.4-20.5 ms (interleaved in one JVM, medians of 60), against {@code Math.floor}, a clamp of t to
+     * {@code [-0.5, m + 0.5]} and two comparisons; the results are the same but for rays refused where t is within the
+     * tolerance of -1 (start on a corner), which go cell by cell. Then the floor by rounding against
+     * {@code 1.5 * 2^52}, with no conversion between double and long: 15.8-16.4 against 18.9-19.0 ms (21.6-22.2 against
+     * 24.7-24.9 in a noisier run), the same runs.
      *
      * @param x0     start, columns
      * @param y0     start, rows
@@ -95,25 +106,26 @@ final class RayCells {
         double ady = Math.abs(dy);
         double nx = dx > 0 ? cx + 1 - x0 : x0 - cx;
         double ny = dy > 0 ? cy + 1 - y0 : y0 - cy;
+        if (m > MAX_FIXED_CELLS) {
+            return -1;
+        }
         double start = xMajor ? nx : ny;
         double inverse = 1 / (xMajor ? ady : adx);
         double weight = xMajor ? adx : ady;
-        // the minor crossing distances, rounded step by step as the recurrence rounds them
+        // t_j = (u_0 + j) K - start in fixed point (32 fraction bits): T_0 and the step D are truncated, and the
+        // sum is exact; within `tolerance` units of t_j (see the note) for every j < q
         double u = xMajor ? ny : nx;
-        double tolerance = 0x1p-47 * ((double) m + q + 4);
-        double half = 0.5 - tolerance;
-        for (int j = 0; j < q; j++) {
-            double t = u * weight * inverse - start;
-            u = u + 1;
-            // y holds k = round(t - 1/2) in its low bits (|t| < 2^51), so k = floor(t) unless t is within rounding
-            // of an integer; then the fraction t - k is not inside (tolerance, 1 - tolerance) and the ray is
-            // refused. t >= -1 (the crossing distance u is >= 0 and start <= 1), so an accepted k is >= -1.
-            double y = (t - 0.5) + ROUNDING;
-            double fraction = t - (y - ROUNDING);
-            if (!(Math.abs(fraction - 0.5) < half)) {
+        long t = (long) ((u * weight * inverse - start) * 0x1p32);
+        long step = (long) (weight * inverse * 0x1p32);
+        long tolerance = 2L * q + 16 + (((long) m + q + 8) >> 12);
+        for (int j = 0; j < q; j++, t += step) {
+            // floor(t) unless t is within the tolerance of an integer (then the floors differ: refused); t_j >= -1
+            // (the crossing distance u is >= 0 and start <= 1), so an accepted floor is >= -1
+            long below = (t - tolerance) >> 32;
+            if (below != (t + tolerance) >> 32) {
                 return -1;
             }
-            long above = Double.doubleToRawLongBits(y) - ROUNDING_BITS + 1;
+            long above = below + 1;
             breaks[j + 1] = above < m ? (int) above : m;
         }
         return q;

@@ -144,6 +144,61 @@ class ScanKernelEquivalenceTest {
         assertTrue(runRays > 20_000, "rays through the run kernels: " + runRays);
     }
 
+    @Test
+    void exactBreaks_onLongShallowAndNearEdgeRays_giveTheRecurrencesCells() {
+        // the fixed-point crossings' tolerance grows with the ray: long rays (to 14 000 cells), rays within 1e-6
+        // radians of an axis (a large step per minor line), starts 1e-12 from a cell edge, dyadic ends
+        Random random = new Random(11L);
+        int size = 30_000;
+        int[] cells = new int[2 * size];
+        int[] breaks = new int[2 * size];
+        int taken = 0;
+        for (int k = 0; k < 4_000; k++) {
+            int kind = k % 4;
+            double x0 = size / 2.0 + random.nextDouble() * 20 - 10;
+            double y0 = size / 2.0 + random.nextDouble() * 20 - 10;
+            double angle = random.nextDouble() * 2 * Math.PI;
+            double length = random.nextDouble() * 14_000;
+            if (kind == 1) {
+                angle = Math.round(angle / (Math.PI / 2)) * (Math.PI / 2) + (random.nextDouble() - 0.5) * 2e-6;
+            } else if (kind == 2) {
+                x0 = Math.floor(x0) + (random.nextBoolean() ? 1e-12 : 1 - 1e-12);
+            }
+            double x1 = x0 + length * Math.cos(angle);
+            double y1 = y0 + length * Math.sin(angle);
+            if (kind == 3) {
+                x0 = Math.floor(x0) + random.nextInt(8) / 8.0;
+                y0 = Math.floor(y0) + random.nextInt(8) / 8.0;
+                x1 = Math.floor(x1) + random.nextInt(8) / 8.0;
+                y1 = Math.floor(y1) + random.nextInt(8) / 8.0;
+            }
+            int q = RayCells.exactBreaks(x0, y0, x1, y1, breaks);
+            if (q < 0) {
+                continue;
+            }
+            taken++;
+            int n = RayCells.exactSequential(x0, y0, x1, y1, size, size, cells);
+            int c0 = (int) Math.floor(x0);
+            int r0 = (int) Math.floor(y0);
+            int c1 = (int) Math.floor(x1);
+            int r1 = (int) Math.floor(y1);
+            boolean xMajor = Math.abs(c1 - c0) >= Math.abs(r1 - r0);
+            int sx = c1 >= c0 ? 1 : -1;
+            int sy = r1 >= r0 ? 1 : -1;
+            int i = 0;
+            String what = "(" + x0 + ", " + y0 + ") -> (" + x1 + ", " + y1 + ")";
+            for (int j = 0; j <= q; j++) {
+                for (int a = breaks[j]; a <= breaks[j + 1]; a++, i++) {
+                    int cell = xMajor ? (r0 + sy * j) * size + c0 + sx * a : (r0 + sy * a) * size + c0 + sx * j;
+                    assertTrue(i < n && cells[i] == cell, "cell " + i + " of " + what);
+                }
+            }
+            assertEquals(n, i, "cells of " + what);
+        }
+        // refused: the rays whose crossings fall within the tolerance of a cell edge (the dyadic ones, mostly)
+        assertTrue(taken > 3_000, "rays taken: " + taken);
+    }
+
     private static LaserScan randomScan(Random random, double x, double y, int beams, double rangeMax) {
         float[] ranges = new float[beams];
         for (int i = 0; i < beams; i++) {
