@@ -2,7 +2,7 @@
 # Side-by-side benchmark on the very same inputs: envrep's JMH DistanceBenchmark against scipy / OpenCV on office
 # maps, and GeometryBenchmark.rasterizeScanline against cv2.fillPoly on the same polygons.
 #   bash envrep-bench/peers/run.sh [--quick] [--rounds N] [--distance-only | --geometry-only] [SIZE...]
-#   (sizes default to 1024 4096; --quick = 512, short JMH, one round)
+#   (sizes default to 1024 4096; --quick = 512, short JMH, one round unless --rounds says otherwise)
 # The distance part runs N rounds (default 3), each the peers and then JMH on the same maps, and reports per
 # method the median of the rounds' ratios and their range: on a shared machine both sides drift, so a ratio is
 # taken within a round and the rounds are summarised by their median.
@@ -17,14 +17,14 @@ JAR="$ROOT/envrep-bench/target/benchmarks.jar"
 OUT="$HERE/out"
 
 JMH_ITER=(-wi 3 -i 5)
-ROUNDS=3
+ROUNDS=
 SIZES=()
 DISTANCE=1
 GEOMETRY=1
 USAGE="usage: $0 [--quick] [--rounds N] [--distance-only | --geometry-only] [SIZE...]"
 while [ $# -gt 0 ]; do
   case "$1" in
-    --quick) JMH_ITER=(-wi 1 -i 2 -r 1 -w 1); QUICK=1; ROUNDS=1 ;;
+    --quick) JMH_ITER=(-wi 1 -i 2 -r 1 -w 1); QUICK=1 ;;
     --rounds)
       if [ $# -lt 2 ] || ! [[ "$2" =~ ^[1-9][0-9]?$ ]]; then
         echo "error: --rounds needs a count from 1 to 99, got '${2:-}'" >&2; exit 2
@@ -39,6 +39,9 @@ while [ $# -gt 0 ]; do
 done
 if [ "$DISTANCE" = 0 ] && [ "$GEOMETRY" = 0 ]; then
   echo "usage: --distance-only and --geometry-only exclude each other" >&2; exit 2
+fi
+if [ -z "$ROUNDS" ]; then
+  if [ -n "${QUICK:-}" ]; then ROUNDS=1; else ROUNDS=3; fi
 fi
 if [ ${#SIZES[@]} -eq 0 ]; then
   if [ -n "${QUICK:-}" ]; then SIZES=(512); else SIZES=(1024 4096); fi

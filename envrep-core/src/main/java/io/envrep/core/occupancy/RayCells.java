@@ -112,10 +112,15 @@ final class RayCells {
         double start = xMajor ? nx : ny;
         double inverse = 1 / (xMajor ? ady : adx);
         double weight = xMajor ? adx : ady;
-        // t_j = (u_0 + j) K - start in fixed point (32 fraction bits): T_0 and the step D are truncated, and the
-        // sum is exact; within `tolerance` units of t_j (see the note) for every j < q
+        // t_j = (u_0 + j) D - start, D = W / w, in fixed point (32 fraction bits): t_0 and D truncated, the sum
+        // exact; within `tolerance` units of t_j (see the note) for every j < q. t_0 is in [-1, m + 1] but for a
+        // minor extent so small that D overflows (a subnormal one): refused
         double u = xMajor ? ny : nx;
-        long t = (long) ((u * weight * inverse - start) * 0x1p32);
+        double first = u * weight * inverse - start;
+        if (!(Math.abs(first) <= m + 2)) {
+            return -1;
+        }
+        long t = (long) (first * 0x1p32);
         long step = (long) (weight * inverse * 0x1p32);
         long tolerance = 2L * q + 16 + (((long) m + q + 8) >> 12);
         for (int j = 0; j < q; j++, t += step) {

@@ -199,6 +199,19 @@ class ScanKernelEquivalenceTest {
         assertTrue(taken > 3_000, "rays taken: " + taken);
     }
 
+    @Test
+    void exactBreaks_refusesAMinorExtentTooSmallForItsFixedPoint_andTheRecurrenceTakesIt() {
+        // one minor step over a subnormal extent: W / w overflows, so the ray goes cell by cell
+        double[][] rays = {{0.5, -Double.MIN_VALUE, 10.5, 0.0}, {-0x1p-1073, 2.0, 0x1p-1073, 7.5},
+            {0.5, 0x1p-1070, 9.5, -0x1p-1070}};
+        for (double[] r : rays) {
+            String what = Arrays.toString(r);
+            assertEquals(-1, RayCells.exactBreaks(r[0], r[1], r[2], r[3], new int[64]), what);
+            assertEquals(viaVisitor(r[0], r[1], r[2], r[3], RayTracer.Traversal.EXACT, 16, 16),
+                    viaKernel(r[0], r[1], r[2], r[3], RayTracer.Traversal.EXACT, 16, 16), what);
+        }
+    }
+
     private static LaserScan randomScan(Random random, double x, double y, int beams, double rangeMax) {
         float[] ranges = new float[beams];
         for (int i = 0; i < beams; i++) {
