@@ -20,6 +20,9 @@ final class RayCells {
     /** The most major cells {@link #exactBreaks} takes: its fixed-point crossings stay below {@code 2^62}. */
     static final int MAX_FIXED_CELLS = 1 << 29;
 
+    /** The most minor steps {@link #bresenhamBreaks} takes in fixed point: {@code q^2 < 2^31}. */
+    static final int MAX_FIXED_BRESENHAM_STEPS = 46_340;
+
     private RayCells() {
     }
 
@@ -284,9 +287,14 @@ final class RayCells {
      * from the start cell and covers the major offsets {@code breaks[j] .. breaks[j + 1] - 1}. The error recurrence
      * of {@link #bresenham} steps the major axis every time and the minor one after {@code k} major steps
      * {@code floor((2 k q + m - 1) / (2 m))} times in all (by induction on its error term), so run {@code j >= 1}
-     * starts at {@code floor((2 j - 1) m / (2 q)) + 1}; these are computed by an exact running division. O(q).
-     * (DESIGN NOTE: two interleaved chains for odd and even j, to halve the carry's dependency chain, changed
-     * nothing measurable: minimum 67-70 against 66-68 ms a log.)
+     * starts at {@code floor((2 j - 1) m / (2 q)) + 1}; these are computed exactly, in fixed point for
+     * {@code q <= } {@link #MAX_FIXED_BRESENHAM_STEPS}, else by a running division. O(q).
+     *
+     * <p>DESIGN NOTE: the running division took four 64-bit divisions a line to set up; the fixed point takes one
+     * (the loop is an addition and a shift): Bresenham insertion 79.6-80.0 against 84.5-84.6 ms and 78.0 against
+     * 82.3 ms a log, the two interleaved in one JVM (medians of 60), the same updates. (Two interleaved chains for
+     * odd and even j in the division, to halve the carry's dependency chain, had changed nothing measurable:
+     * minimum 67-70 against 66-68 ms a log.)
      *
      * @param m      the major cell count
      * @param q      the minor cell count, {@code <= m}
@@ -296,6 +304,17 @@ final class RayCells {
         breaks[0] = 0;
         breaks[q + 1] = m + 1;
         if (q == 0) {
+            return;
+        }
+        if (q <= MAX_FIXED_BRESENHAM_STEPS && m <= 1 << 30) {
+            // (2 j - 1) m / (2 q) in fixed point, 32 fraction bits, m / q and m / (2 q) rounded up (the second is
+            // ceil(ceil(2 y) / 2) = ceil(y), y = m / (2 q)): the excess is below j 2^-32 <= 1 / (2 q), so it never
+            // reaches the next multiple of 1 / (2 q) and the floors are exact; one division instead of four
+            long step = (((long) m << 32) + q - 1) / q;
+            long t = (step + 1) >> 1;
+            for (int j = 1; j <= q; j++, t += step) {
+                breaks[j] = (int) (t >>> 32) + 1;
+            }
             return;
         }
         // (2 j - 1) m / (2 q) for j = 1, 2, ...: quotient k and remainder rem of a numerator growing by 2 m

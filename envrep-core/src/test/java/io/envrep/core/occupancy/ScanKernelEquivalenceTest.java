@@ -200,6 +200,39 @@ class ScanKernelEquivalenceTest {
     }
 
     @Test
+    void bresenhamBreaks_equalTheClosedForm_inFixedPointAndBeyondIt() {
+        // run j >= 1 starts at floor((2 j - 1) m / (2 q)) + 1: every (m, q) up to 200, then long lines on both sides
+        // of the fixed-point limit (q^2 < 2^31) and up to m = 2^30
+        Random random = new Random(17L);
+        int[] breaks = new int[200_000];
+        List<int[]> pairs = new ArrayList<>();
+        for (int m = 1; m <= 200; m++) {
+            for (int q = 1; q <= m; q++) {
+                pairs.add(new int[] {m, q});
+            }
+        }
+        int limit = (int) Math.sqrt(Integer.MAX_VALUE); // 46 340
+        for (int k = 0; k < 300; k++) {
+            int m = k % 2 == 0 ? (1 << 30) - random.nextInt(1000) : limit + random.nextInt(1 << 24);
+            int q = k % 3 == 0 ? limit - 2 + random.nextInt(5) : 1 + random.nextInt(Math.min(m, 2 * limit));
+            pairs.add(new int[] {m, q});
+        }
+        for (int[] p : pairs) {
+            int m = p[0];
+            int q = p[1];
+            RayCells.bresenhamBreaks(m, q, breaks);
+            assertEquals(0, breaks[0]);
+            assertEquals(m + 1, breaks[q + 1]);
+            for (int j = 1; j <= q; j++) {
+                long start = (2L * j - 1) * m / (2L * q) + 1;
+                if (breaks[j] != start) {
+                    assertEquals(start, breaks[j], "run " + j + " of m = " + m + ", q = " + q);
+                }
+            }
+        }
+    }
+
+    @Test
     void exactBreaks_refusesAMinorExtentTooSmallForItsFixedPoint_andTheRecurrenceTakesIt() {
         // one minor step over a subnormal extent: W / w overflows, so the ray goes cell by cell
         double[][] rays = {{0.5, -Double.MIN_VALUE, 10.5, 0.0}, {-0x1p-1073, 2.0, 0x1p-1073, 7.5},
