@@ -239,8 +239,9 @@ def machine():
 
 
 def read_round(directory):
-    """One round: {(map, method, threads): (envrep ms, peer ms, peer name)} and the peers' warnings. envrep's value
-    is the median of JMH's measured iterations (each the mean over its 2 s), the peer's the median of its runs."""
+    """One round: {((map, method, threads), peer name): (envrep ms or None, peer ms)} and the peers' warnings.
+    envrep's value is the median of JMH's measured iterations (each the mean of one iteration's calls), the
+    peer's the median of its runs."""
     with open(os.path.join(directory, "peers.json")) as f:
         peers = json.load(f)
     jmh = {}
@@ -258,30 +259,43 @@ def read_round(directory):
     return pairs, peers["warnings"]
 
 
+def round_dirs(outdir):
+    """The finished rounds: directories round-K (K an integer) that hold a peers.json, in order of K."""
+    found = []
+    for d in glob.glob(os.path.join(outdir, "round-*")):
+        m = re.fullmatch(r"round-(\d+)", os.path.basename(d))
+        if m and os.path.isfile(os.path.join(d, "peers.json")):
+            found.append((int(m.group(1)), d))
+    return [d for _, d in sorted(found)]
+
+
 def distance_lines(outdir):
-    rounds = sorted(glob.glob(os.path.join(outdir, "round-*")), key=lambda d: int(d.rsplit("-", 1)[1]))
-    read = [read_round(d) for d in rounds]
+    read = [read_round(d) for d in round_dirs(outdir)]
     lines = ["## Distance fields", "",
              f"Same .npy maps on both sides, {len(read)} round(s), each the peers and then JMH. Per round: envrep the "
              "median of JMH's measured iterations, a peer the median of its runs (at least "
              f"{RUNS} and {MIN_SECONDS:g} s after 1 warm-up), ratio = envrep / peer (below 1 envrep is faster). The "
-             "table gives the medians over the rounds and the range of the ratios.", ""]
-    lines += ["| map | envrep method | threads | envrep ms | peer | peer ms | ratio (median) | ratio range |",
-              "|---|---|---:|---:|---|---:|---:|---|"]
+             "table gives the medians over the rounds that have both sides, their number and the range of the "
+             "ratios.", ""]
+    lines += ["| map | envrep method | threads | envrep ms | peer | peer ms | ratio (median) | ratio range | rounds |",
+              "|---|---|---:|---:|---|---:|---:|---|---:|"]
+    keys = []
+    for pairs, _ in read:
+        keys += [k for k in pairs if k not in keys]
     missing = []
-    for pair in (read[0][0] if read else {}):
+    for pair in keys:
         (name, method, threads), peer = pair
-        values = [r[0].get(pair) for r in read]
-        if any(v is None or v[0] is None for v in values):
+        values = [r[0][pair] for r in read if pair in r[0] and r[0][pair][0] is not None]
+        if not values:
             missing.append(pair)
             continue
         ours = [v[0] for v in values]
         theirs = [v[1] for v in values]
         ratios = [o / t for o, t in zip(ours, theirs)]
         lines.append(f"| {name} | {method} | {threads} | {np.median(ours):.3f} | {peer} | {np.median(theirs):.3f} | "
-                     f"{np.median(ratios):.3f} | {min(ratios):.3f}-{max(ratios):.3f} |")
+                     f"{np.median(ratios):.3f} | {min(ratios):.3f}-{max(ratios):.3f} | {len(values)} |")
     lines.append("")
-    lines += [f"- no JMH score for {k} in every round" for k in missing]
+    lines += [f"- no JMH score in any round for {k}" for k in missing]
     warnings = sorted({w for r in read for w in r[1]})
     lines += [f"- {w}" for w in warnings] or ["- peer correctness checks: all passed"]
     return lines
@@ -321,7 +335,7 @@ def cmd_report(outdir, command):
     lines = ["# envrep vs scipy / OpenCV", "", f"Command: `{command}`", ""]
     lines += [f"- {m}" for m in machine()]
     lines.append("")
-    if glob.glob(os.path.join(outdir, "round-*", "peers.json")):
+    if round_dirs(outdir):
         lines += distance_lines(outdir) + [""]
     if os.path.exists(os.path.join(outdir, "peers-geometry.json")):
         lines += geometry_lines(outdir) + [""]

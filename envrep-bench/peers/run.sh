@@ -3,7 +3,7 @@
 # maps, and GeometryBenchmark.rasterizeScanline against cv2.fillPoly on the same polygons.
 #   bash envrep-bench/peers/run.sh [--quick] [--rounds N] [--distance-only | --geometry-only] [SIZE...]
 #   (sizes default to 1024 4096; --quick = 512, short JMH, one round unless --rounds says otherwise)
-# The distance part runs N rounds (default 3), each the peers and then JMH on the same maps, and reports per
+# The distance part (only it) runs N rounds (default 3), each the peers and then JMH on the same maps, and reports per
 # method the median of the rounds' ratios and their range: on a shared machine both sides drift, so a ratio is
 # taken within a round and the rounds are summarised by their median.
 # Output: envrep-bench/peers/out/ (maps/, round-K/{peers.json,jmh-*.json}, geometry/, geometry-jmh.json,

@@ -67,21 +67,24 @@ final class RayCells {
      * {@code b + 1} for the truncations, {@code (m + 2) 2^-20} for the rounding of D (since
      * {@code (q - 1) D <= m + 2}), and {@code 3 (m + 2) 2^-19} for taking {@code Y_0 + b} for {@code Y_b} (they differ
      * by at most {@code 2^-51 (b + 1)}, times D); a tolerance of {@code 2 q + 16 + (m + q + 8) / 2^12} units covers
-     * these and twice the floating-point bound. Rays of more than {@link #MAX_FIXED_CELLS} major cells (fixed point
-     * beyond {@code 2^62}) are refused. The loop has no floating-point operation: the breaks of the benchmark's beams
-     * took 13.0-13.4 against 14.9-15.1 ms with the floating-point t below (interleaved in one JVM, medians of 40), the
-     * whole insertion 80.8-82.1 against 83.0-83.9 ms a log (medians of 60), the same runs, and 12 M random rays (long,
-     * near the axes, on cell edges, dyadic) gave the cells of {@link #exactSequential} wherever taken. Earlier, for the
-     * floating-point t, measured on the benchmark's 163 800 beams (a stand-alone loop, median of 25): 16-18 ms; 52-57
-     * ms with the merge this replaced, which found each rank from an estimate corrected against an array of the major
-     * crossings (30 ms of that to fill the array); 55-83 ms with the crossings of a correction computed on the fly from
-     * a table of binades. (Earlier, in a CPU-time harness, insertion ran at 34 M updates/s with the recurrence and 42 M
-     * with that merge.) The floor by a conversion and the tolerance test by one comparison took 16.9-17.2 against
-     * 20.4-20.5 ms (interleaved in one JVM, medians of 60), against {@code Math.floor}, a clamp of t to
-     * {@code [-0.5, m + 0.5]} and two comparisons; the results are the same but for rays refused where t is within the
-     * tolerance of -1 (start on a corner), which go cell by cell. Then the floor by rounding against
-     * {@code 1.5 * 2^52}, with no conversion between double and long: 15.8-16.4 against 18.9-19.0 ms (21.6-22.2 against
-     * 24.7-24.9 in a noisier run), the same runs.
+     * these and twice the floating-point bound (the floating-point t is computed with errors far below that bound, so
+     * twice it covers the distance from the fixed-point t to the exact decision). For {@code b = 0} only the truncation
+     * of {@code T_0} counts, so q = 1, where D may be unbounded, is covered too. Rays of more than
+     * {@link #MAX_FIXED_CELLS} major cells (fixed point beyond {@code 2^62}) are refused. The loop has no
+     * floating-point operation: the breaks of the benchmark's beams took 13.0-13.4 against 14.9-15.1 ms with the
+     * floating-point t it replaced (interleaved in one JVM, medians of 40), the whole insertion 80.8-82.1 against
+     * 83.0-83.9 ms a log (medians of 60), the same runs, and 12 M seeded random rays (long, near the axes, on cell
+     * edges, dyadic: the generator of the slow RunKernelStressTest, which checks 4 M) gave the cells of
+     * {@link #exactSequential} wherever taken. Earlier, for the floating-point t, measured on the benchmark's 163 800
+     * beams (a stand-alone loop, median of 25): 16-18 ms; 52-57 ms with the merge this replaced, which found each rank
+     * from an estimate corrected against an array of the major crossings (30 ms of that to fill the array); 55-83 ms
+     * with the crossings of a correction computed on the fly from a table of binades. (Earlier, in a CPU-time harness,
+     * insertion ran at 34 M updates/s with the recurrence and 42 M with that merge.) The floor by a conversion and the
+     * tolerance test by one comparison took 16.9-17.2 against 20.4-20.5 ms (interleaved in one JVM, medians of 60),
+     * against {@code Math.floor}, a clamp of t to {@code [-0.5, m + 0.5]} and two comparisons; the results are the same
+     * but for rays refused where t is within the tolerance of -1 (start on a corner), which go cell by cell. Then the
+     * floor by rounding against {@code 1.5 * 2^52}, with no conversion between double and long: 15.8-16.4 against
+     * 18.9-19.0 ms (21.6-22.2 against 24.7-24.9 in a noisier run), the same runs.
      *
      * @param x0     start, columns
      * @param y0     start, rows
@@ -116,14 +119,12 @@ final class RayCells {
         double inverse = 1 / (xMajor ? ady : adx);
         double weight = xMajor ? adx : ady;
         // t_j = (u_0 + j) D - start, D = W / w, in fixed point (32 fraction bits): t_0 and D truncated, the sum
-        // exact; within `tolerance` units of t_j (see the note) for every j < q. t_0 is in [-1, m + 1] but for a
-        // minor extent so small that D overflows (a subnormal one): refused
+        // exact; within `tolerance` units of t_j (see the note) for every j < q. t_0 is in [-1, W] (u_0 <= w) but
+        // for a minor extent so small that 1 / w overflows (a subnormal one): then t_0 is NaN, which converts to 0,
+        // an integer, or infinite, which saturates to a value whose tolerance window wraps round, so the first
+        // test below refuses the ray either way
         double u = xMajor ? ny : nx;
-        double first = u * weight * inverse - start;
-        if (!(Math.abs(first) <= m + 2)) {
-            return -1;
-        }
-        long t = (long) (first * 0x1p32);
+        long t = (long) ((u * weight * inverse - start) * 0x1p32);
         long step = (long) (weight * inverse * 0x1p32);
         long tolerance = 2L * q + 16 + (((long) m + q + 8) >> 12);
         for (int j = 0; j < q; j++, t += step) {

@@ -233,7 +233,11 @@ class ScanKernelEquivalenceTest {
     }
 
     @Test
-    void exactBreaks_refusesAMinorExtentTooSmallForItsFixedPoint_andTheRecurrenceTakesIt() {
+    void exactBreaks_refusesRaysOutsideItsFixedPointRange_andTheRecurrenceTakesThem() {
+        // more major cells than the fixed point holds
+        int m = RayCells.MAX_FIXED_CELLS + 3;
+        assertEquals(-1, RayCells.exactBreaks(0.5, 0.5, m + 0.5, 2.5, new int[8]));
+        assertEquals(3, RayCells.exactBreaks(0.5, 0.5, RayCells.MAX_FIXED_CELLS + 0.5, 3.5, new int[8]));
         // one minor step over a subnormal extent: W / w overflows, so the ray goes cell by cell
         double[][] rays = {{0.5, -Double.MIN_VALUE, 10.5, 0.0}, {-0x1p-1073, 2.0, 0x1p-1073, 7.5},
             {0.5, 0x1p-1070, 9.5, -0x1p-1070}};
