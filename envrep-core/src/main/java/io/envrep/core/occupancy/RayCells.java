@@ -292,8 +292,9 @@ final class RayCells {
      * {@code q <= } {@link #MAX_FIXED_BRESENHAM_STEPS}, else by a running division. O(q).
      *
      * <p>DESIGN NOTE: the running division took four 64-bit divisions a line to set up; the fixed point takes one
-     * (the loop is an addition and a shift): Bresenham insertion 79.6-80.0 against 84.5-84.6 ms and 78.0 against
-     * 82.3 ms a log, the two interleaved in one JVM (medians of 60), the same updates. (Two interleaved chains for
+     * (the loop is an addition and a shift): Bresenham insertion 79.6 against 84.6 ms and 78.0 against 82.3 ms a
+     * log, the two interleaved in one JVM (medians of 60), the same updates (with two divisions, 79.9-80.0 against
+     * 84.5). (Two interleaved chains for
      * odd and even j in the division, to halve the carry's dependency chain, had changed nothing measurable:
      * minimum 67-70 against 66-68 ms a log.)
      *
