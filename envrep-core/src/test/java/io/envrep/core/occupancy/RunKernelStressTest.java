@@ -54,29 +54,11 @@ class RunKernelStressTest {
                 x1 = Math.floor(x1) + r.nextInt(8) / 8.0;
                 y1 = Math.floor(y1) + r.nextInt(8) / 8.0;
             }
-            int q = RayCells.exactBreaks(x0, y0, x1, y1, breaks);
-            if (q < 0) {
-                continue;
-            }
-            taken++;
-            int n = RayCells.exactSequential(x0, y0, x1, y1, size, size, sequential);
-            int cx = (int) Math.floor(x0);
-            int cy = (int) Math.floor(y0);
-            int ex = (int) Math.floor(x1);
-            int ey = (int) Math.floor(y1);
-            boolean xMajor = Math.abs(ex - cx) >= Math.abs(ey - cy);
-            int sx = ex >= cx ? 1 : -1;
-            int sy = ey >= cy ? 1 : -1;
-            int i = 0;
-            boolean same = true;
-            for (int j = 0; j <= q && same; j++) {
-                for (int a = breaks[j]; a <= breaks[j + 1] && same; a++, i++) {
-                    int cell = xMajor ? (cy + sy * j) * size + cx + sx * a : (cy + sy * a) * size + cx + sx * j;
-                    same = i < n && sequential[i] == cell;
-                }
-            }
-            if (!same || i != n) {
-                bad++;
+            Boolean same = ScanKernelEquivalenceTest.exactRunsEqualTheRecurrence(x0, y0, x1, y1, size, breaks,
+                    sequential);
+            if (same != null) {
+                taken++;
+                bad += same ? 0 : 1;
             }
         }
         // refused (and so taken cell by cell): about 0.5 %, nearly all of them the dyadic rays

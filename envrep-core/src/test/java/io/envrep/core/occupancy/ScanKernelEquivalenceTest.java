@@ -172,31 +172,45 @@ class ScanKernelEquivalenceTest {
                 x1 = Math.floor(x1) + random.nextInt(8) / 8.0;
                 y1 = Math.floor(y1) + random.nextInt(8) / 8.0;
             }
-            int q = RayCells.exactBreaks(x0, y0, x1, y1, breaks);
-            if (q < 0) {
-                continue;
+            Boolean same = exactRunsEqualTheRecurrence(x0, y0, x1, y1, size, breaks, cells);
+            if (same != null) {
+                taken++;
+                assertTrue(same, "cells of (" + x0 + ", " + y0 + ") -> (" + x1 + ", " + y1 + ")");
             }
-            taken++;
-            int n = RayCells.exactSequential(x0, y0, x1, y1, size, size, cells);
-            int c0 = (int) Math.floor(x0);
-            int r0 = (int) Math.floor(y0);
-            int c1 = (int) Math.floor(x1);
-            int r1 = (int) Math.floor(y1);
-            boolean xMajor = Math.abs(c1 - c0) >= Math.abs(r1 - r0);
-            int sx = c1 >= c0 ? 1 : -1;
-            int sy = r1 >= r0 ? 1 : -1;
-            int i = 0;
-            String what = "(" + x0 + ", " + y0 + ") -> (" + x1 + ", " + y1 + ")";
-            for (int j = 0; j <= q; j++) {
-                for (int a = breaks[j]; a <= breaks[j + 1]; a++, i++) {
-                    int cell = xMajor ? (r0 + sy * j) * size + c0 + sx * a : (r0 + sy * a) * size + c0 + sx * j;
-                    assertTrue(i < n && cells[i] == cell, "cell " + i + " of " + what);
-                }
-            }
-            assertEquals(n, i, "cells of " + what);
         }
         // refused: the rays whose crossings fall within the tolerance of a cell edge (the dyadic ones, mostly)
         assertTrue(taken > 3_000, "rays taken: " + taken);
+    }
+
+    /**
+     * Whether the runs of {@link RayCells#exactBreaks}, expanded in order, are the cells of
+     * {@link RayCells#exactSequential} in a square grid of {@code size} cells; null if the run kernel refuses the
+     * ray. The buffers must hold the ray's cells.
+     */
+    static Boolean exactRunsEqualTheRecurrence(double x0, double y0, double x1, double y1, int size, int[] breaks,
+            int[] cells) {
+        int q = RayCells.exactBreaks(x0, y0, x1, y1, breaks);
+        if (q < 0) {
+            return null;
+        }
+        int n = RayCells.exactSequential(x0, y0, x1, y1, size, size, cells);
+        int c0 = (int) Math.floor(x0);
+        int r0 = (int) Math.floor(y0);
+        int c1 = (int) Math.floor(x1);
+        int r1 = (int) Math.floor(y1);
+        boolean xMajor = Math.abs(c1 - c0) >= Math.abs(r1 - r0);
+        int sx = c1 >= c0 ? 1 : -1;
+        int sy = r1 >= r0 ? 1 : -1;
+        int i = 0;
+        for (int j = 0; j <= q; j++) {
+            for (int a = breaks[j]; a <= breaks[j + 1]; a++, i++) {
+                int cell = xMajor ? (r0 + sy * j) * size + c0 + sx * a : (r0 + sy * a) * size + c0 + sx * j;
+                if (i >= n || cells[i] != cell) {
+                    return false;
+                }
+            }
+        }
+        return i == n;
     }
 
     @Test
