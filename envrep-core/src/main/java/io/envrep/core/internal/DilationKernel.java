@@ -12,10 +12,9 @@ import java.util.concurrent.ForkJoinPool;
  *
  * <p>Rows are bit-packed, 64 cells per {@code long}. Each row is dilated horizontally once for every distinct
  * half-width (shift-or doubling, O(log w) word operations), and each output row is the OR of the
- * {@code 2R + 1} horizontally dilated rows around it, at the half-width of their offset. Packing skips free cells
- * with {@code Arrays.mismatch} and reads 8 cells per long with a multiply gather; unpacking copies whole words of
- * untouched cells. By operation count (not a
- * measurement), about {@code (2R + 1 + 5 k) / 64} word operations per cell for k distinct half-widths; one bit per
+ * {@code 2R + 1} horizontally dilated rows around it, at the half-width of their offset. Packing reads 8 cells per
+ * long and gathers their bits with a multiply, without branches; unpacking copies the row's codes and rewrites
+ * only the groups of 8 cells with a set bit. By operation count (not a measurement), about {@code (2R + 1 + 5 k) / 64} word operations per cell for k distinct half-widths; one bit per
  * cell per distinct half-width of scratch. With a pool, bands of rows run each of the two passes (packing and the
  * horizontal dilations; the vertical OR and unpacking); JMH on the 2-core VM, 2 workers against 1: 1.05 against
  * 1.49 ms at 1024², 12.8 against 20.6 ms at 4096² (office maps, r = 6 cells).
@@ -209,42 +208,35 @@ public final class DilationKernel {
     }
 
     /**
-     * Packs the obstacle flags of rows {@code [r0, r1)}, 64 cells per long, bit c of row r = cell (r, c). Runs of
-     * free cells (code 0) are skipped with {@code Arrays.mismatch} against zeros, many cells at a time, and the
-     * eight cells from each difference are gathered at once. DESIGN NOTE: against a test of every aligned word of
-     * eight cells, the whole dilation took 18.7 against 21.2 ms at 4096^2 and the same at 1024^2 (1.54 against
-     * 1.56 ms; office maps, r = 6 cells, both in one JVM, calls interleaved, medians of 40 and 400).
+     * Packs the obstacle flags of rows {@code [r0, r1)}, 64 cells per long, bit c of row r = cell (r, c): eight
+     * cells at a time read as one long and gathered by a multiply, without branches. DESIGN NOTE: this replaced
+     * skipping runs of free cells with {@code Arrays.mismatch} (one call per difference, and a dense map has a
+     * difference every few cells): with the two changes to {@link #spread} and {@link #unpackRow}, the sequential
+     * dilation took 1.22 against 1.74 ms at 1024^2 and 19.6 against 22.6 ms at 4096^2 (office maps, r = 6 cells,
+     * both kernels in one JVM, calls interleaved, medians of 1 125 and 75); the packing alone, 1.53 against 1.72 ms
+     * at 1024^2 and the same at 4096^2.
      */
     private static void pack(byte[] codes, int cols, int words, boolean unknownIsObstacle, long[] bits, int r0,
             int r1) {
-        byte[] zeros = new byte[cols];
+        int whole = cols >>> 6;
         for (int r = r0; r < r1; r++) {
             int base = r * cols;
             int o = r * words;
-            for (int c = 0; c < cols;) {
-                int m = java.util.Arrays.mismatch(codes, base + c, base + cols, zeros, 0, cols - c);
-                if (m < 0) {
-                    break;
-                }
-                c += m;
-                if (c + 8 <= cols) {
-                    long v = (long) LONGS.get(codes, base + c);
+            for (int w = 0; w < whole; w++) {
+                int p = base + (w << 6);
+                long word = 0;
+                for (int k = 0; k < 8; k++) {
+                    long v = (long) LONGS.get(codes, p + 8 * k);
                     // occupied is 0x01, unknown 0xFF: bit 0 marks both, bit 1 only unknown
                     long t = unknownIsObstacle ? v & LOW_BITS : v & ~(v >>> 1) & LOW_BITS;
-                    long gathered = (t * GATHER) >>> 56;
-                    // the eight cells may straddle two words
-                    bits[o + (c >>> 6)] |= gathered << (c & 63);
-                    if ((c & 63) > 56) {
-                        bits[o + (c >>> 6) + 1] |= gathered >>> (64 - (c & 63));
-                    }
-                    c += 8;
-                } else {
-                    for (; c < cols; c++) {
-                        int code = codes[base + c] & 0xFF;
-                        if (code == 1 || (unknownIsObstacle && code == 255)) {
-                            bits[o + (c >>> 6)] |= 1L << (c & 63);
-                        }
-                    }
+                    word |= ((t * GATHER) >>> 56) << (8 * k);
+                }
+                bits[o + w] = word;
+            }
+            for (int c = whole << 6; c < cols; c++) {
+                int code = codes[base + c] & 0xFF;
+                if (code == 1 || (unknownIsObstacle && code == 255)) {
+                    bits[o + (c >>> 6)] |= 1L << (c & 63);
                 }
             }
         }
@@ -272,8 +264,25 @@ public final class DilationKernel {
         }
     }
 
-    /** row |= up(row, s) | down(row, s), in place (scratch holds a copy). */
+    /**
+     * row |= up(row, s) | down(row, s), in place. Shifts within a word ({@code s < 64}, every spread of a disc up to
+     * 63 cells wide) carry the neighbouring words in registers; longer ones read a copy in scratch.
+     */
     private static void spread(long[] row, int offset, int words, int s, long lastMask, long[] scratch) {
+        if (s < 64) {
+            int back = 64 - s;
+            long previous = 0;
+            long current = row[offset];
+            int last = offset + words - 1;
+            for (int i = offset; i < last; i++) {
+                long next = row[i + 1];
+                row[i] = current | (current << s) | (previous >>> back) | (current >>> s) | (next << back);
+                previous = current;
+                current = next;
+            }
+            row[last] = (current | (current << s) | (previous >>> back) | (current >>> s)) & lastMask;
+            return;
+        }
         System.arraycopy(row, offset, scratch, 0, words);
         int q = s >>> 6;
         int b = s & 63;
@@ -293,23 +302,29 @@ public final class DilationKernel {
         row[offset + words - 1] &= lastMask;
     }
 
-    /** out row = 1 where the bit is set, else the input code; whole words of clear bits are copied. */
+    /**
+     * out row = 1 where the bit is set, else the input code: the row's codes are copied, then only the groups of
+     * eight cells with a set bit are rewritten, one long each.
+     */
     private static void unpackRow(long[] row, byte[] codes, int base, int cols, byte[] out) {
+        System.arraycopy(codes, base, out, base, cols);
         for (int i = 0, c = 0; c < cols; i++, c += 64) {
             long word = row[i];
-            int n = Math.min(64, cols - c);
-            if (word == 0) {
-                System.arraycopy(codes, base + c, out, base + c, n);
-                continue;
-            }
-            int k = 0;
-            for (; k + 8 <= n; k += 8) {
-                long spread = SPREAD[(int) (word >>> k) & 0xFF];
-                long v = (long) LONGS.get(codes, base + c + k);
-                LONGS.set(out, base + c + k, (v & ~(spread * 0xFF)) | spread);
-            }
-            for (; k < n; k++) {
-                out[base + c + k] = (word >>> k & 1) != 0 ? 1 : codes[base + c + k];
+            if (c + 64 <= cols) {
+                while (word != 0) {
+                    int k = Long.numberOfTrailingZeros(word) & ~7;
+                    long spread = SPREAD[(int) (word >>> k) & 0xFF];
+                    int p = base + c + k;
+                    long v = (long) LONGS.get(out, p);
+                    LONGS.set(out, p, (v & ~(spread * 0xFF)) | spread);
+                    word &= ~(0xFFL << k);
+                }
+            } else {
+                for (int k = 0; c + k < cols; k++) {
+                    if ((word >>> k & 1) != 0) {
+                        out[base + c + k] = 1;
+                    }
+                }
             }
         }
     }
