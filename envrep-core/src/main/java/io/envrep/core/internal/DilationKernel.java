@@ -14,7 +14,10 @@ import java.util.concurrent.ForkJoinPool;
  * half-width (shift-or doubling, O(log w) word operations), and each output row is the OR of the
  * {@code 2R + 1} horizontally dilated rows around it, at the half-width of their offset. Packing reads 8 cells per
  * long and gathers their bits with a multiply, without branches; unpacking copies the row's codes and rewrites
- * only the groups of 8 cells with a set bit. By operation count (not a measurement), about {@code (2R + 1 + 5 k) / 64} word operations per cell for k distinct half-widths; one bit per
+ * only the groups of 8 cells with a set bit (with the spreads in registers below: 1.22 against 1.74 ms at 1024^2
+ * and 19.6 against 22.6 ms at 4096^2 for the branchy packing, spreads through a copy and unpacking of every
+ * 8 cells of a word with a set bit that this replaced; sequential, office maps, r = 6 cells, both in one JVM,
+ * calls interleaved, medians of 1 125 and 75). By operation count (not a measurement), about {@code (2R + 1 + 5 k) / 64} word operations per cell for k distinct half-widths; one bit per
  * cell per distinct half-width of scratch. With a pool, bands of rows run each of the two passes (packing and the
  * horizontal dilations; the vertical OR and unpacking); JMH on the 2-core VM, 2 workers against 1: 1.05 against
  * 1.49 ms at 1024², 12.8 against 20.6 ms at 4096² (office maps, r = 6 cells).
@@ -33,9 +36,6 @@ public final class DilationKernel {
 
     private static final VarHandle LONGS = MethodHandles.byteArrayViewVarHandle(long[].class,
             ByteOrder.LITTLE_ENDIAN);
-    private static final long LOW_BITS = 0x0101010101010101L;
-    /** Gathers bit 0 of each byte into the top byte (bit k from byte k). */
-    private static final long GATHER = 0x0102040810204080L;
     /** SPREAD[b] has byte k = bit k of b (0x00 or 0x01). */
     private static final long[] SPREAD = new long[256];
 
@@ -143,13 +143,13 @@ public final class DilationKernel {
      */
     static void dilate(byte[] codes, int rows, int cols, boolean unknownIsObstacle, int[] halfWidths, byte[] out,
             ForkJoinPool pool, int band) {
-        int words = (cols + 63) >>> 6;
+        int words = SeedBits.words(cols);
         long lastMask = (cols & 63) == 0 ? -1L : (1L << (cols & 63)) - 1;
         long[] packed = new long[rows * words];
         if (halfWidths.length == 0) {
             // an empty disc (radius 0, open rule): only the obstacle cells themselves collide
             Bands.run(pool, rows, band, (r0, r1) -> {
-                pack(codes, cols, words, unknownIsObstacle, packed, r0, r1);
+                SeedBits.pack(codes, cols, false, true, unknownIsObstacle, packed, r0, r1);
                 long[] row = new long[words];
                 for (int r = r0; r < r1; r++) {
                     System.arraycopy(packed, r * words, row, 0, words);
@@ -171,7 +171,7 @@ public final class DilationKernel {
             slotOf[dy] = java.util.Arrays.binarySearch(distinct, halfWidths[dy]);
         }
         Bands.run(pool, rows, band, (r0, r1) -> {
-            pack(codes, cols, words, unknownIsObstacle, packed, r0, r1);
+            SeedBits.pack(codes, cols, false, true, unknownIsObstacle, packed, r0, r1);
             long[] scratch = new long[words];
             for (int k = 0; k < distinct.length; k++) {
                 int grow = k == 0 ? Integer.MAX_VALUE : distinct[k] - distinct[k - 1];
@@ -205,41 +205,6 @@ public final class DilationKernel {
                 unpackRow(row, codes, r * cols, cols, out);
             }
         });
-    }
-
-    /**
-     * Packs the obstacle flags of rows {@code [r0, r1)}, 64 cells per long, bit c of row r = cell (r, c): eight
-     * cells at a time read as one long and gathered by a multiply, without branches. DESIGN NOTE: this replaced
-     * skipping runs of free cells with {@code Arrays.mismatch} (one call per difference, and a dense map has a
-     * difference every few cells): with the two changes to {@link #spread} and {@link #unpackRow}, the sequential
-     * dilation took 1.22 against 1.74 ms at 1024^2 and 19.6 against 22.6 ms at 4096^2 (office maps, r = 6 cells,
-     * both kernels in one JVM, calls interleaved, medians of 1 125 and 75); the packing alone, 1.53 against 1.72 ms
-     * at 1024^2 and the same at 4096^2.
-     */
-    private static void pack(byte[] codes, int cols, int words, boolean unknownIsObstacle, long[] bits, int r0,
-            int r1) {
-        int whole = cols >>> 6;
-        for (int r = r0; r < r1; r++) {
-            int base = r * cols;
-            int o = r * words;
-            for (int w = 0; w < whole; w++) {
-                int p = base + (w << 6);
-                long word = 0;
-                for (int k = 0; k < 8; k++) {
-                    long v = (long) LONGS.get(codes, p + 8 * k);
-                    // occupied is 0x01, unknown 0xFF: bit 0 marks both, bit 1 only unknown
-                    long t = unknownIsObstacle ? v & LOW_BITS : v & ~(v >>> 1) & LOW_BITS;
-                    word |= ((t * GATHER) >>> 56) << (8 * k);
-                }
-                bits[o + w] = word;
-            }
-            for (int c = whole << 6; c < cols; c++) {
-                int code = codes[base + c] & 0xFF;
-                if (code == 1 || (unknownIsObstacle && code == 255)) {
-                    bits[o + (c >>> 6)] |= 1L << (c & 63);
-                }
-            }
-        }
     }
 
     /**

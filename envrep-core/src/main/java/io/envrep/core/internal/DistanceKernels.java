@@ -41,7 +41,7 @@ public final class DistanceKernels {
      * Runs the kernel of a metric, after checking its size limit ({@link #requireFits}).
      *
      * @param metric the metric
-     * @param codes  cell codes, row-major; not modified
+     * @param codes  cell codes, row-major; not modified; for Manhattan those of an occupancy grid (0, 1, 255)
      * @param rows   number of rows
      * @param cols   number of columns
      * @param seed   256 flags, indexed by unsigned code; not modified
@@ -58,7 +58,8 @@ public final class DistanceKernels {
                 squaredEuclidean(codes, rows, cols, seed, out, null, pool);
                 break;
             case MANHATTAN:
-                manhattan(codes, rows, cols, seed, out, pool);
+                ManhattanKernel.manhattan(codes, rows, cols, seed[CellState.FREE.code()],
+                        seed[CellState.OCCUPIED.code()], seed[CellState.UNKNOWN.code()], out, pool);
                 break;
             case CHESSBOARD:
                 chessboard(codes, rows, cols, seed, out);
@@ -233,7 +234,7 @@ public final class DistanceKernels {
         }
     }
 
-    /** The largest {@code rows + cols} of the Manhattan kernel (its values stay within 2 (rows + cols)). */
+    /** The largest {@code rows + cols} of the Manhattan kernel (its values stay within {@code rows + cols}). */
     static final int MAX_MANHATTAN_EXTENT = 1 << 29;
 
     /**
@@ -563,7 +564,7 @@ public final class DistanceKernels {
         }
     }
 
-    /** Scratch of one worker for the row passes by runs (Euclidean and L1), reused for every row. */
+    /** Scratch of one worker for the Euclidean row pass by runs, reused for every row. */
     private static final class RunScratch {
         final int[] sites;
         final int[] site;
@@ -925,194 +926,6 @@ public final class DistanceKernels {
                 int s = site[k];
                 int d = (x - s) * (x - s) + f[s];
                 out[offset + u] = Math.min(d, own[u]);
-            }
-        }
-    }
-
-    /**
-     * Exact Manhattan (L1, 4-neighbour brushfire) distance in cells, separably: the column pass of
-     * {@link #columnsThenRows} gives the vertical distance h to the nearest seed of each column, then each row takes
-     * {@code min_s |u - s| + h(s)}: by runs of equal h where they are long ({@link #LONG_RUN}), else by a sweep
-     * forward ({@code f = min(h, f + 1)}) and one back. Exact for L1 and
-     * equal to a breadth-first brushfire from all seeds at once; O(rows * cols), the output written once. With a
-     * pool, bands of rows run on it, with the same integers as sequentially.
-     *
-     * <p>DESIGN NOTE: a sweep is a chain of dependent min-plus steps, so the sweeps run the four rows of a block
-     * side by side (four independent chains). This replaced a two-pass raster scan (Rosenfeld and Pfaltz, four rows
-     * skewed by a column, bands with virtual rows from the other bands' first and last seeds), which had beaten the
-     * separable kernel while the column pass still wrote and read its vertical distances through the output: with
-     * the column pass from seed runs, 4.0-4.3 against 4.6 ms at 1024^2 and 60-62 against 73 ms at 4096^2
-     * (stand-alone medians of 60 and 20, sequential, office maps, in alternation).
-     *
-     * @param codes cell codes, row-major; not modified
-     * @param rows  number of rows
-     * @param cols  number of columns
-     * @param seed  256 flags, indexed by unsigned code; not modified
-     * @param out   distances in cells; modified (overwritten)
-     * @param pool  the pool to run bands in, or null to run sequentially
-     * @throws IllegalArgumentException if {@code rows + cols} exceeds {@code 2^29}
-     */
-    public static void manhattan(byte[] codes, int rows, int cols, boolean[] seed, int[] out, ForkJoinPool pool) {
-        requireManhattanFits(rows, cols);
-        // "far" exceeds every real L1 distance (at most rows + cols - 2); the values stay within 2 (rows + cols)
-        final int far = rows + cols;
-        int[] index = indices(cols);
-        int unseededSet = columnsThenRows(codes, rows, cols, new boolean[][] {seed}, far, pool, () -> {
-            RunScratch scratch = new RunScratch(cols, index);
-            int[] row = new int[cols];
-            int[][] forward = new int[BLOCK][cols];
-            return (block, top, count) -> {
-                int[][] vertical = block.distances[0];
-                // long runs (few columns where g may change): by runs; short ones: the sweeps
-                boolean longRuns = true;
-                for (int i = 0; i < count && longRuns; i++) {
-                    int candidates = 0;
-                    for (long w : block.changes[0][i]) {
-                        candidates += Long.bitCount(w);
-                    }
-                    longRuns = (long) candidates * LONG_RUN < cols;
-                }
-                if (longRuns) {
-                    for (int i = 0; i < count; i++) {
-                        manhattanRowByRuns(vertical[i], block.changes[0][i], row, cols, far, scratch);
-                        System.arraycopy(row, 0, out, (top + i) * cols, cols);
-                    }
-                } else if (count == BLOCK) {
-                    manhattanRows4(vertical, forward, out, top * cols, cols, far);
-                } else {
-                    for (int i = 0; i < count; i++) {
-                        manhattanRow(vertical[i], forward[0], out, (top + i) * cols, cols, far);
-                    }
-                }
-            };
-        });
-        if (unseededSet >= 0) {
-            java.util.Arrays.fill(out, NO_SEED);
-        }
-    }
-
-    /**
-     * The mean run length, in cells per column where g may change, from which the L1 row pass goes by runs. DESIGN
-     * NOTE: by runs, the sequential L1 of the office maps took 49 against 64 ms at 4096^2 (runs of about 70 cells)
-     * but 5.0-5.2 against 4.5-4.7 ms at 1024^2 (about 18 cells, too short for the vectorised part of the loops);
-     * stand-alone medians, pairs in alternation. Interleaved in one JVM at 1024^2, by runs everywhere took 2.97-3.11
-     * against 2.84-2.96 ms, and thresholds of 8 and 16 cells were no better than 32. (Output as {@code char}, 2
-     * bytes a cell, to halve the allocation and the stores: 4.5 against 4.0 ms at 1024^2 with the allocation,
-     * interleaved; slower.)
-     */
-    private static final int LONG_RUN = 32;
-
-    /** The L1 row pass of one row: {@code min_s |u - s| + h(s)}, a sweep forward into a scratch and one back. */
-    private static void manhattanRow(int[] h, int[] forward, int[] out, int oo, int cols, int far) {
-        int f = far;
-        for (int u = 0; u < cols; u++) {
-            f = Math.min(h[u], f + 1);
-            forward[u] = f;
-        }
-        int b = far;
-        for (int u = cols - 1; u >= 0; u--) {
-            b = Math.min(forward[u], b + 1);
-            out[oo + u] = b;
-        }
-    }
-
-    /** {@link #manhattanRow} on four consecutive rows at once (four independent chains). */
-    private static void manhattanRows4(int[][] h, int[][] forward, int[] out, int oo, int cols, int far) {
-        int[] h0 = h[0];
-        int[] h1 = h[1];
-        int[] h2 = h[2];
-        int[] h3 = h[3];
-        int[] f0 = forward[0];
-        int[] f1 = forward[1];
-        int[] f2 = forward[2];
-        int[] f3 = forward[3];
-        int a0 = far;
-        int a1 = far;
-        int a2 = far;
-        int a3 = far;
-        for (int u = 0; u < cols; u++) {
-            a0 = Math.min(h0[u], a0 + 1);
-            a1 = Math.min(h1[u], a1 + 1);
-            a2 = Math.min(h2[u], a2 + 1);
-            a3 = Math.min(h3[u], a3 + 1);
-            f0[u] = a0;
-            f1[u] = a1;
-            f2[u] = a2;
-            f3[u] = a3;
-        }
-        a0 = far;
-        a1 = far;
-        a2 = far;
-        a3 = far;
-        int o1 = oo + cols;
-        int o2 = o1 + cols;
-        int o3 = o2 + cols;
-        for (int u = cols - 1; u >= 0; u--) {
-            a0 = Math.min(f0[u], a0 + 1);
-            a1 = Math.min(f1[u], a1 + 1);
-            a2 = Math.min(f2[u], a2 + 1);
-            a3 = Math.min(f3[u], a3 + 1);
-            out[oo + u] = a0;
-            out[o1 + u] = a1;
-            out[o2 + u] = a2;
-            out[o3 + u] = a3;
-        }
-    }
-
-    /**
-     * The L1 row pass {@code d(u) = min_v |u - v| + g(v)} by runs of equal g: a sweep forward and one back over
-     * the runs give each run {@code [a, e]} of value h the best value arriving from the left at a ({@code L}) and
-     * from the right at e ({@code R}), and then {@code d(u) = min(h, L + u - a, R + e - u)} in the run, one loop
-     * per run with the minimum by masks (vectorised by C2 in long runs).
-     *
-     * @param g       vertical distances of the row ({@code far} for a column without seed); not modified
-     * @param changes bit c clear where {@code g[c] == g[c - 1]} is known (see {@link VerticalBlock}); not modified
-     * @param row     receives the distances
-     * @param far     a value above every distance, {@code rows + cols}
-     */
-    private static void manhattanRowByRuns(int[] g, long[] changes, int[] row, int cols, int far,
-            RunScratch scratch) {
-        // starts[j]: the first cell of run j, runs 0 .. n - 1, starts[n] = cols
-        int[] starts = scratch.start;
-        int n = 1;
-        starts[0] = 0;
-        for (int w = 0; w < changes.length; w++) {
-            for (long bits = changes[w]; bits != 0; bits &= bits - 1) {
-                int u = (w << 6) + Long.numberOfTrailingZeros(bits);
-                if (g[u] != g[u - 1]) {
-                    starts[n++] = u;
-                }
-            }
-        }
-        starts[n] = cols;
-        int[] fromLeft = scratch.sites;
-        int[] fromRight = scratch.site;
-        int best = far;
-        for (int j = 0; j < n; j++) {
-            fromLeft[j] = best;
-            int a = starts[j];
-            best = Math.min(g[a], best + starts[j + 1] - 1 - a) + 1;
-        }
-        best = far;
-        for (int j = n - 1; j >= 0; j--) {
-            fromRight[j] = best;
-            int a = starts[j];
-            best = Math.min(g[a], best + starts[j + 1] - 1 - a) + 1;
-        }
-        // the values stay within 2 (rows + cols), so the differences do not overflow
-        int[] index = scratch.index;
-        for (int j = 0; j < n; j++) {
-            int a = starts[j];
-            int end = starts[j + 1];
-            int h = g[a];
-            int left = fromLeft[j] - a;
-            int right = fromRight[j] + end - 1;
-            for (int u = a; u < end; u++) {
-                int x = index[u];
-                int d = left + x - h;
-                int v = h + (d & (d >> 31));
-                d = right - x - v;
-                row[u] = v + (d & (d >> 31));
             }
         }
     }

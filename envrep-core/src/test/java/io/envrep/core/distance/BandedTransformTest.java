@@ -17,7 +17,8 @@ import org.junit.jupiter.api.Test;
 /**
  * The kernels' code paths that small oracle grids do not reach: the parallel column pass in bands of rows (at least
  * 32 rows per band, so grids of 64 rows and more), whose bands learn the seeds above and below them from the other
- * bands, and the Euclidean row pass by runs of equal column distance on grids with long runs.
+ * bands, the Euclidean row pass by runs of equal column distance on grids with long runs, and the L1 kernel's
+ * packed rows and strips of columns on grids wider than 64 cells.
  */
 class BandedTransformTest {
 
@@ -166,31 +167,35 @@ class BandedTransformTest {
     }
 
     /**
-     * The L1 row pass, by runs where they are long (rectangles, few changes along a row) and by sweeps where they
-     * are short (noise), against a breadth-first brushfire from all obstacles, sequentially and in bands.
+     * The L1 kernel on grids wider than a word of seed bits (whole words and a tail, runs of seeds crossing words,
+     * rows without seed) with unknown cells counted both ways, against a breadth-first brushfire, sequentially and
+     * in strips of columns on a pool of four (the strips learn the seeds beyond their edges from the whole row).
      */
     @Test
-    void manhattan_onLongAndShortRuns_equalsBrushfire() {
+    void manhattan_onWideGridsWithUnknownCells_equalsBrushfire() {
         Random random = new Random(20261216L);
-        int[][] shapes = {{300, 400}, {257, 1}, {1, 333}, {128, 513}, {411, 97}, {70, 2000}};
-        DistanceTransform plain = DistanceTransform.of(DistanceTransform.Options.of(DistanceMetric.MANHATTAN));
-        DistanceTransform banded = DistanceTransform.of(DistanceTransform.Options.of(DistanceMetric.MANHATTAN)
-                .withParallelism(Parallelism.of(pool)));
-        for (int[] shape : shapes) {
-            for (int rectangles : new int[] {1, 12, 80}) {
-                for (double noise : new double[] {0.0, 0.001, 0.05}) {
-                    OccupancyGrid grid = rectanglesAndNoise(random, shape[0], shape[1], rectangles, noise);
-                    int[] expected = brushfire(grid);
-                    DistanceField a = plain.apply(grid);
-                    DistanceField b = banded.apply(grid);
-                    for (int r = 0; r < shape[0]; r++) {
-                        for (int c = 0; c < shape[1]; c++) {
-                            int e = expected[r * shape[1] + c];
-                            double want = e < 0 ? Double.POSITIVE_INFINITY : e;
-                            String where = shape[0] + " x " + shape[1] + ", " + rectangles + " rectangles, noise "
-                                    + noise + " at (" + r + ", " + c + ")";
-                            assertEquals(want, a.distanceCells(r, c), where);
-                            assertEquals(want, b.distanceCells(r, c), "banded " + where);
+        int[][] shapes = {{300, 400}, {257, 1}, {1, 333}, {128, 513}, {411, 97}, {70, 2000}, {5, 64}, {9, 257}};
+        for (UnknownCells unknown : UnknownCells.values()) {
+            DistanceTransform.Options l1 = DistanceTransform.Options.of(DistanceMetric.MANHATTAN)
+                    .withUnknownCells(unknown);
+            DistanceTransform plain = DistanceTransform.of(l1);
+            DistanceTransform banded = DistanceTransform.of(l1.withParallelism(Parallelism.of(pool)));
+            for (int[] shape : shapes) {
+                for (int rectangles : new int[] {1, 12, 80}) {
+                    for (double noise : new double[] {0.0, 0.001, 0.05}) {
+                        OccupancyGrid grid = rectanglesAndNoise(random, shape[0], shape[1], rectangles, noise);
+                        int[] expected = brushfire(grid, unknown == UnknownCells.OCCUPIED);
+                        DistanceField a = plain.apply(grid);
+                        DistanceField b = banded.apply(grid);
+                        for (int r = 0; r < shape[0]; r++) {
+                            for (int c = 0; c < shape[1]; c++) {
+                                int e = expected[r * shape[1] + c];
+                                double want = e < 0 ? Double.POSITIVE_INFINITY : e;
+                                String where = shape[0] + " x " + shape[1] + ", " + rectangles + " rectangles, "
+                                        + "noise " + noise + ", unknown " + unknown + " at (" + r + ", " + c + ")";
+                                assertEquals(want, a.distanceCells(r, c), where);
+                                assertEquals(want, b.distanceCells(r, c), "banded " + where);
+                            }
                         }
                     }
                 }
@@ -198,8 +203,11 @@ class BandedTransformTest {
         }
     }
 
-    /** 4-neighbour breadth-first search from every obstacle (occupied or unknown) at once; -1 where unreached. */
-    private static int[] brushfire(OccupancyGrid grid) {
+    /**
+     * 4-neighbour breadth-first search from every obstacle at once (occupied cells, and unknown ones if
+     * {@code unknownIsObstacle}); -1 where unreached.
+     */
+    private static int[] brushfire(OccupancyGrid grid, boolean unknownIsObstacle) {
         int rows = grid.geometry().rows();
         int cols = grid.geometry().cols();
         int[] d = new int[rows * cols];
@@ -207,7 +215,8 @@ class BandedTransformTest {
         java.util.ArrayDeque<Integer> queue = new java.util.ArrayDeque<>();
         for (int r = 0; r < rows; r++) {
             for (int c = 0; c < cols; c++) {
-                if (grid.state(r, c) != CellState.FREE) {
+                CellState state = grid.state(r, c);
+                if (state == CellState.OCCUPIED || (unknownIsObstacle && state == CellState.UNKNOWN)) {
                     d[r * cols + c] = 0;
                     queue.add(r * cols + c);
                 }

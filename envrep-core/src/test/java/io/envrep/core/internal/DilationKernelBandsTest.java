@@ -2,7 +2,6 @@ package io.envrep.core.internal;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 
-import java.util.Arrays;
 import java.util.Random;
 import java.util.concurrent.ForkJoinPool;
 import org.junit.jupiter.api.AfterAll;
@@ -30,7 +29,7 @@ class DilationKernelBandsTest {
         int[][] shapes = {{1, 300}, {300, 1}, {1, 1}, {37, 65}, {64, 64}, {129, 70}, {200, 3}};
         for (int[] shape : shapes) {
             for (double density : new double[] {-1, 0.0, 0.002, 0.05, 0.4, 2}) {
-                byte[] codes = codes(random, shape[0] * shape[1], density);
+                byte[] codes = TestCodes.random(random, shape[0] * shape[1], density);
                 for (double t : new double[] {0, 1, 2, 9, 36, 40.5, 200}) {
                     for (boolean closed : new boolean[] {false, true}) {
                         int[] w = DilationKernel.halfWidths(t, closed);
@@ -56,7 +55,7 @@ class DilationKernelBandsTest {
         int[][] shapes = {{1, 70000}, {70000, 1}, {700, 300}, {513, 1029}};
         for (int[] shape : shapes) {
             for (double density : new double[] {0.001, 0.05}) {
-                byte[] codes = codes(random, shape[0] * shape[1], density);
+                byte[] codes = TestCodes.random(random, shape[0] * shape[1], density);
                 for (double t : new double[] {0, 36, 3600}) {
                     int[] w = DilationKernel.halfWidths(t, false);
                     byte[] expected = new byte[codes.length];
@@ -67,19 +66,5 @@ class DilationKernelBandsTest {
                 }
             }
         }
-    }
-
-    /** Random codes; density -1 is all free, 2 all occupied; otherwise 2% unknown cells too. */
-    private static byte[] codes(Random random, int n, double density) {
-        byte[] codes = new byte[n];
-        if (density < 0 || density > 1) {
-            Arrays.fill(codes, (byte) (density < 0 ? 0 : 1));
-            return codes;
-        }
-        for (int i = 0; i < n; i++) {
-            double u = random.nextDouble();
-            codes[i] = (byte) (u < density ? 1 : u < density + 0.02 ? 255 : 0);
-        }
-        return codes;
     }
 }

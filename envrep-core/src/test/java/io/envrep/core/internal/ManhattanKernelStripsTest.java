@@ -1,0 +1,54 @@
+package io.envrep.core.internal;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+
+import java.util.Random;
+import java.util.concurrent.ForkJoinPool;
+import org.junit.jupiter.api.AfterAll;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+
+/**
+ * The Manhattan kernel in bands of rows and strips of columns must give results identical to the sequential kernel
+ * (which the distance tests compare with brute force): small grids are split as large ones would be, so the strips'
+ * edges, where the nearest seed of a row may lie in another strip, are crossed often.
+ */
+class ManhattanKernelStripsTest {
+
+    private static ForkJoinPool pool;
+
+    @BeforeAll
+    static void startPool() {
+        pool = new ForkJoinPool(4);
+    }
+
+    @AfterAll
+    static void stopPool() {
+        pool.shutdown();
+    }
+
+    @Test
+    void strips_onSeededGrids_areIdenticalToSequential() {
+        Random random = new Random(20261217L);
+        int[][] shapes = {{1, 300}, {300, 1}, {1, 1}, {37, 65}, {64, 129}, {129, 200}, {20, 1000}};
+        boolean[][] selections = {{false, true, true}, {false, true, false}, {true, false, false},
+            {true, false, true}};
+        for (int[] shape : shapes) {
+            for (double density : new double[] {-1, 0.0, 0.0005, 0.002, 0.05, 0.4, 2}) {
+                byte[] codes = TestCodes.random(random, shape[0] * shape[1], density);
+                for (boolean[] s : selections) {
+                    int[] expected = new int[codes.length];
+                    ManhattanKernel.manhattan(codes, shape[0], shape[1], s[0], s[1], s[2], expected, null);
+                    for (int workers : new int[] {2, 3, 5, 16}) {
+                        int[] actual = new int[codes.length];
+                        ManhattanKernel.manhattan(codes, shape[0], shape[1], s[0], s[1], s[2], actual, pool,
+                                workers);
+                        assertArrayEquals(expected, actual, shape[0] + " x " + shape[1] + " density " + density
+                                + " seeds free/occupied/unknown " + s[0] + "/" + s[1] + "/" + s[2] + ", "
+                                + workers + " workers");
+                    }
+                }
+            }
+        }
+    }
+}
