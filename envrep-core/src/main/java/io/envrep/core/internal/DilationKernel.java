@@ -17,10 +17,10 @@ import java.util.concurrent.ForkJoinPool;
  * only the groups of 8 cells with a set bit (with the spreads in registers below: 1.22 against 1.74 ms at 1024^2
  * and 19.6 against 22.6 ms at 4096^2 for the branchy packing, spreads through a copy and unpacking of every
  * 8 cells of a word with a set bit that this replaced; sequential, office maps, r = 6 cells, both in one JVM,
- * calls interleaved, medians of 1 125 and 75). By operation count (not a measurement), about {@code (2R + 1 + 5 k) / 64} word operations per cell for k distinct half-widths; one bit per
- * cell per distinct half-width of scratch. With a pool, bands of rows run each of the two passes (packing and the
- * horizontal dilations; the vertical OR and unpacking); JMH on the 2-core VM, 2 workers against 1: 1.05 against
- * 1.49 ms at 1024², 12.8 against 20.6 ms at 4096² (office maps, r = 6 cells).
+ * calls interleaved, medians of 1 125 and 75). By operation count (not a measurement), about
+ * {@code (2R + 1 + 5 k) / 64} word operations per cell for k distinct half-widths; one bit per cell per distinct
+ * half-width of scratch. With a pool, bands of rows run each of the two passes (packing and the horizontal
+ * dilations; the vertical OR and unpacking), on at most one worker per {@link #MIN_PARALLEL_CELLS} cells.
  */
 public final class DilationKernel {
 
@@ -31,8 +31,13 @@ public final class DilationKernel {
 
     /** Bands per pool worker of the parallel kernel. */
     private static final int BANDS_PER_WORKER = 2;
-    /** Fewest cells for which the parallel kernel splits the rows into bands. */
-    private static final long MIN_PARALLEL_CELLS = 1L << 16;
+    /**
+     * The fewest cells per worker of the parallel kernel. DESIGN NOTE: on the 2-core VM, the pool of 2 against the
+     * calling thread (output reused, medians of 400, 100 and 1 000, interleaved in one JVM): 1.19 against
+     * 1.14-1.18 ms at 1024^2, 0.39 against 0.37 ms at 512^2 (nothing gained), 3.3-3.6 against 4.1-4.2 ms at
+     * 2048^2.
+     */
+    private static final long MIN_PARALLEL_CELLS = 1L << 20;
 
     private static final VarHandle LONGS = MethodHandles.byteArrayViewVarHandle(long[].class,
             ByteOrder.LITTLE_ENDIAN);
@@ -128,11 +133,10 @@ public final class DilationKernel {
      */
     public static void dilate(byte[] codes, int rows, int cols, boolean unknownIsObstacle, int[] halfWidths,
             byte[] out, ForkJoinPool pool) {
-        int band = rows;
-        if (pool != null && (long) rows * cols >= MIN_PARALLEL_CELLS) {
-            band = Math.max(1, (rows + BANDS_PER_WORKER * pool.getParallelism() - 1)
-                    / (BANDS_PER_WORKER * pool.getParallelism()));
-        }
+        long perWorker = (long) rows * cols / MIN_PARALLEL_CELLS;
+        int workers = pool == null ? 1 : (int) Math.max(1, Math.min(pool.getParallelism(), perWorker));
+        int band = workers == 1 ? rows : Math.max(1, (rows + BANDS_PER_WORKER * workers - 1)
+                / (BANDS_PER_WORKER * workers));
         dilate(codes, rows, cols, unknownIsObstacle, halfWidths, out, pool, band);
     }
 

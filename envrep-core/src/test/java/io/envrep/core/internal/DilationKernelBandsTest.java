@@ -52,7 +52,7 @@ class DilationKernelBandsTest {
     @Test
     void pooledDilation_largeGrids_isIdenticalToSequential() {
         Random random = new Random(20261214L);
-        int[][] shapes = {{1, 70000}, {70000, 1}, {700, 300}, {513, 1029}};
+        int[][] shapes = {{1, 70000}, {70000, 1}, {700, 300}, {513, 1029}, {1100, 2000}};
         for (int[] shape : shapes) {
             for (double density : new double[] {0.001, 0.05}) {
                 byte[] codes = TestCodes.random(random, shape[0] * shape[1], density);

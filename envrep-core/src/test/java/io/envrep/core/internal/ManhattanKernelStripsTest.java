@@ -51,4 +51,19 @@ class ManhattanKernelStripsTest {
             }
         }
     }
+
+    /** Grids of more than 2^21 cells take two workers of the pool by default (one per 2^20 cells). */
+    @Test
+    void defaultSplit_largeGrid_isIdenticalToSequential() {
+        Random random = new Random(20261218L);
+        int[][] shapes = {{1100, 2000}, {3000, 700}};
+        for (int[] shape : shapes) {
+            byte[] codes = TestCodes.random(random, shape[0] * shape[1], 0.002);
+            int[] expected = new int[codes.length];
+            ManhattanKernel.manhattan(codes, shape[0], shape[1], false, true, true, expected, null);
+            int[] actual = new int[codes.length];
+            ManhattanKernel.manhattan(codes, shape[0], shape[1], false, true, true, actual, pool);
+            assertArrayEquals(expected, actual, shape[0] + " x " + shape[1]);
+        }
+    }
 }
