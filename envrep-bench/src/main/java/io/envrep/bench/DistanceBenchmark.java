@@ -50,7 +50,10 @@ public class DistanceBenchmark {
     @Param({""})
     public String map;
 
-    /** Worker threads: 1 runs on the calling thread, more run the EDT, L1 and disc kernels in bands on a pool. */
+    /**
+     * Worker threads: 1 runs on the calling thread, more run the EDT and disc kernels in bands of rows and the L1
+     * kernel in strips of columns on a pool (the L1 and disc kernels use at most one worker per 2^20 cells).
+     */
     @Param({"1", "2"})
     public int threads;
 

@@ -14,13 +14,13 @@ import java.util.Objects;
  * the obstacles as the zero ("background") cells: {@code distance_transform_edt(grid != OCCUPIED)}.
  *
  * <p>Algorithms: {@link DistanceMetric#EUCLIDEAN} is the exact separable transform of Meijster, Roerdink and
- * Hesselink (2000) on integer squared distances; Manhattan (4-neighbour) is separable too (the same column pass,
- * then each row by runs of equal column distance, or by a sweep forward and back where the runs are short);
- * chessboard (8-neighbour) uses a two-pass raster scan (Rosenfeld and Pfaltz 1966). All are exact and
- * O(rows * cols) time; the field takes 4 bytes per cell (while it is computed, Euclidean and Manhattan also keep 3
- * ints for every place where a run of obstacles ends along a column: 0.25-1 % of the cells of the office maps,
- * at most half of them). Euclidean and Manhattan run in bands on a pool when {@link Options#parallelism()} gives
- * one, with results identical to the sequential ones.
+ * Hesselink (2000) on integer squared distances; Manhattan (4-neighbour) is separable too (each row's distance to
+ * its nearest obstacle, then a sweep up and one down the columns); chessboard (8-neighbour) uses a two-pass raster
+ * scan (Rosenfeld and Pfaltz 1966). All are exact and O(rows * cols) time; the field takes 4 bytes per cell (while
+ * it is computed, Euclidean also keeps 3 ints for every place where a run of obstacles ends along a column:
+ * 0.25-1 % of the cells of the office maps, at most half of them; Manhattan a bit per cell and 4 ints per column).
+ * Euclidean runs in bands of rows and Manhattan in strips of columns on a pool when {@link Options#parallelism()}
+ * gives one (Manhattan on at most one worker per 2^20 cells), with results identical to the sequential ones.
  *
  * <p>Use the static {@link #compute(OccupancyGrid)} for the defaults, or {@link #of(Options)} for a configured
  * instance.
@@ -32,8 +32,8 @@ public final class DistanceTransform {
      *
      * @param metric       the distance metric
      * @param unknownCells how unknown cells count
-     * @param parallelism  where the kernel runs (the Euclidean and Manhattan kernels run in bands on a pool; the
-     *                     chessboard kernel is sequential)
+     * @param parallelism  where the kernel runs (the Euclidean kernel in bands of rows and the Manhattan kernel in
+     *                     strips of columns on a pool; the chessboard kernel is sequential)
      */
     public record Options(DistanceMetric metric, UnknownCells unknownCells, Parallelism parallelism) {
 

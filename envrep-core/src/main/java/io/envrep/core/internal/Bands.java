@@ -20,6 +20,22 @@ final class Bands {
     private Bands() {
     }
 
+    /**
+     * How many workers of a pool a kernel takes: one per {@code cellsPerWorker} cells or part of them, at most the
+     * pool's parallelism; 1 without a pool.
+     *
+     * @param pool           the pool, or null
+     * @param cells          the grid's cells
+     * @param cellsPerWorker the cells that pay for a worker
+     * @return at least 1
+     */
+    static int workers(ForkJoinPool pool, long cells, long cellsPerWorker) {
+        if (pool == null) {
+            return 1;
+        }
+        return (int) Math.max(1, Math.min(pool.getParallelism(), (cells + cellsPerWorker - 1) / cellsPerWorker));
+    }
+
     static void run(ForkJoinPool pool, int n, int band, Work work) {
         if (pool == null || n <= band) {
             work.run(0, n);

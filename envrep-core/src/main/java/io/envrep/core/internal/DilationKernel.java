@@ -20,7 +20,7 @@ import java.util.concurrent.ForkJoinPool;
  * calls interleaved, medians of 1 125 and 75). By operation count (not a measurement), about
  * {@code (2R + 1 + 5 k) / 64} word operations per cell for k distinct half-widths; one bit per cell per distinct
  * half-width of scratch. With a pool, bands of rows run each of the two passes (packing and the horizontal
- * dilations; the vertical OR and unpacking), on at most one worker per {@link #MIN_PARALLEL_CELLS} cells.
+ * dilations; the vertical OR and unpacking), on one worker per {@link #MIN_PARALLEL_CELLS} cells or part of them.
  */
 public final class DilationKernel {
 
@@ -32,7 +32,8 @@ public final class DilationKernel {
     /** Bands per pool worker of the parallel kernel. */
     private static final int BANDS_PER_WORKER = 2;
     /**
-     * The fewest cells per worker of the parallel kernel. DESIGN NOTE: on the 2-core VM, the pool of 2 against the
+     * The parallel kernel takes one worker per this many cells or part of them (so a grid of up to 2^20 cells runs
+     * on one). DESIGN NOTE: on the 2-core VM, the pool of 2 against the
      * calling thread (output reused, medians of 400, 100 and 1 000, interleaved in one JVM): 1.19 against
      * 1.14-1.18 ms at 1024^2, 0.39 against 0.37 ms at 512^2 (nothing gained), 3.3-3.6 against 4.1-4.2 ms at
      * 2048^2.
@@ -133,8 +134,7 @@ public final class DilationKernel {
      */
     public static void dilate(byte[] codes, int rows, int cols, boolean unknownIsObstacle, int[] halfWidths,
             byte[] out, ForkJoinPool pool) {
-        long perWorker = (long) rows * cols / MIN_PARALLEL_CELLS;
-        int workers = pool == null ? 1 : (int) Math.max(1, Math.min(pool.getParallelism(), perWorker));
+        int workers = Bands.workers(pool, (long) rows * cols, MIN_PARALLEL_CELLS);
         int band = workers == 1 ? rows : Math.max(1, (rows + BANDS_PER_WORKER * workers - 1)
                 / (BANDS_PER_WORKER * workers));
         dilate(codes, rows, cols, unknownIsObstacle, halfWidths, out, pool, band);

@@ -7,7 +7,8 @@ import java.util.concurrent.ForkJoinPool;
 
 /**
  * Distance-transform kernels on a flat row-major grid of byte codes. A cell is a <em>seed</em> when
- * {@code seed[code & 0xFF]} is true; every kernel writes, for every cell, a distance to the nearest seed cell
+ * {@code seed[code & 0xFF]} is true (the Manhattan kernel takes occupancy-grid codes only, 0, 1 and 255, and reads
+ * only their three flags); every kernel writes, for every cell, a distance to the nearest seed cell
  * centre, or {@link #NO_SEED} when the grid has no seed at all.
  *
  * <p>Inputs are not modified except {@code out}, which is overwritten completely. The kernels assume
@@ -46,8 +47,8 @@ public final class DistanceKernels {
      * @param cols   number of columns
      * @param seed   256 flags, indexed by unsigned code; not modified
      * @param out    squared distances (Euclidean) or distances (brushfire) in cells; modified (overwritten)
-     * @param pool   the pool for the Euclidean and Manhattan kernels' bands, or null for sequential (chessboard is
-     *               always sequential)
+     * @param pool   the pool for the Euclidean kernel's bands and the Manhattan kernel's strips, or null for
+     *               sequential (chessboard is always sequential)
      * @throws IllegalArgumentException if the grid is too large for the metric's kernel
      */
     public static void transform(DistanceMetric metric, byte[] codes, int rows, int cols, boolean[] seed, int[] out,

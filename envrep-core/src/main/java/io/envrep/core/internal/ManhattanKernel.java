@@ -15,7 +15,7 @@ import java.util.concurrent.ForkJoinPool;
  * ramp copied per half of each gap between seeds, and a sweep up that writes the output and one down that
  * reads and rewrites it (twice the memory traffic of writing it once). JMH {@code DistanceBenchmark.brushfireL1}
  * on the office maps, the jars before and after, one after the other: at 1024^2 2.89 against 4.10 ms on one
- * thread and 2.98 against 3.49 on two; but at 4096^2 48.2 against 44.7 ms and 36.6 against 32.3, and at 8192^2
+ * thread and 2.98 against 3.49 with a pool of two (which this kernel runs on one worker at that size); but at 4096^2 48.2 against 44.7 ms and 36.6 against 32.3, and at 8192^2
  * (stand-alone medians of 8, one thread) 187 against 113-167 ms, where the second pass's traffic outweighs the
  * vectorised sweeps. One kernel is kept for all sizes: each is below OpenCV's {@code DIST_L1} in
  * docs/benchmarks.md. Bands of rows that each run both passes and then repair their edges from the other
@@ -24,7 +24,8 @@ import java.util.concurrent.ForkJoinPool;
 public final class ManhattanKernel {
 
     /**
-     * The fewest cells per band or strip of the parallel kernel. DESIGN NOTE: on the 2-core VM, two strips of an
+     * The parallel kernel takes one worker per this many cells or part of them (so a grid of up to 2^20 cells runs
+     * on one). DESIGN NOTE: on the 2-core VM, two strips of an
      * office map against one, the output reused: 1.75-1.96 against 1.80-1.87 ms at 1024^2 (nothing gained: the
      * per-row work of a strip shrinks less than its width), 3.35 against 3.66 ms at 1448^2, 4.6 against 7.0 ms at
      * 2048^2 (medians of 150, 300 and 100, interleaved in one JVM).
@@ -36,10 +37,10 @@ public final class ManhattanKernel {
 
     /**
      * Exact Manhattan distance in cells to the nearest seed, {@link DistanceKernels#NO_SEED} everywhere when there
-     * is no seed. O(rows * cols) time; scratch of {@code rows * cols / 8} bytes of seed bits and three rows of
-     * ints per strip. With a pool, bands of rows pack the seeds and strips of columns (whole words, one per
-     * worker and at most one per {@link #MIN_PARALLEL_CELLS} cells) run the passes, with the same integers as
-     * sequentially.
+     * is no seed. O(rows * cols) time; scratch of {@code rows * cols / 8} bytes of seed bits, two ramps of
+     * {@code cols + 1} ints and two ints per column of each strip. With a pool, bands of rows pack the seeds and
+     * strips of columns (whole words, one per worker, at most one per {@link #MIN_PARALLEL_CELLS} cells or part of
+     * them) run the passes, with the same integers as sequentially.
      *
      * @param codes    cell codes of an occupancy grid (0 free, 1 occupied, 255 unknown), row-major; not modified
      * @param rows     number of rows
@@ -53,8 +54,7 @@ public final class ManhattanKernel {
      */
     public static void manhattan(byte[] codes, int rows, int cols, boolean free, boolean occupied, boolean unknown,
             int[] out, ForkJoinPool pool) {
-        long perWorker = (long) rows * cols / MIN_PARALLEL_CELLS;
-        int workers = pool == null ? 1 : (int) Math.max(1, Math.min(pool.getParallelism(), perWorker));
+        int workers = Bands.workers(pool, (long) rows * cols, MIN_PARALLEL_CELLS);
         manhattan(codes, rows, cols, free, occupied, unknown, out, pool, workers);
     }
 
@@ -75,11 +75,12 @@ public final class ManhattanKernel {
             return;
         }
         int strips = Math.min(words, workers);
+        Ramps ramps = new Ramps(cols);
         Bands.run(pool, strips, 1, (s0, s1) -> {
             for (int s = s0; s < s1; s++) {
                 int c0 = Math.min(cols, (int) ((long) words * s / strips) << 6);
                 int c1 = Math.min(cols, (int) ((long) words * (s + 1) / strips) << 6);
-                strip(bits, rows, cols, out, c0, c1);
+                strip(bits, rows, cols, out, c0, c1, ramps);
             }
         });
     }
@@ -89,30 +90,29 @@ public final class ManhattanKernel {
      * {@code out}, the sweep down makes it {@code d(r) = min(up(r), d(r - 1) + 1)}, which is the whole minimum.
      * Values stay within {@code rows + cols} ("far", above every real distance), so nothing overflows.
      */
-    private static void strip(long[] bits, int rows, int cols, int[] out, int c0, int c1) {
+    private static void strip(long[] bits, int rows, int cols, int[] out, int c0, int c1, Ramps ramps) {
         int words = SeedBits.words(cols);
         int width = c1 - c0;
         int far = rows + cols;
-        Ramps ramps = new Ramps(cols);
-        // rows of their own, indexed by column like the output row: C2 on JDK 17 vectorises only such loops
-        int[] row = new int[cols];
-        int[] carry = new int[cols];
-        Arrays.fill(carry, c0, c1, far);
+        // rows of their own, column c0 at index 0: C2 on JDK 17 vectorises only loops over arrays indexed alike
+        int[] row = new int[width];
+        int[] carry = new int[width];
+        Arrays.fill(carry, far);
         for (int r = rows - 1; r >= 0; r--) {
             rowDistances(bits, r * words, c0, c1, cols, far, row, ramps);
-            minPlusOne(row, carry, c0, c1);
-            System.arraycopy(carry, c0, out, r * cols + c0, width);
+            minPlusOne(row, carry, width);
+            System.arraycopy(carry, 0, out, r * cols + c0, width);
         }
         for (int r = 1; r < rows; r++) {
-            System.arraycopy(out, r * cols + c0, row, c0, width);
-            minPlusOne(row, carry, c0, c1);
-            System.arraycopy(carry, c0, out, r * cols + c0, width);
+            System.arraycopy(out, r * cols + c0, row, 0, width);
+            minPlusOne(row, carry, width);
+            System.arraycopy(carry, 0, out, r * cols + c0, width);
         }
     }
 
     /** {@code carry[u] = min(row[u], carry[u] + 1)} by masks (C2 vectorises it, not {@code Math.min}). */
-    private static void minPlusOne(int[] row, int[] carry, int c0, int c1) {
-        for (int u = c0; u < c1; u++) {
+    private static void minPlusOne(int[] row, int[] carry, int width) {
+        for (int u = 0; u < width; u++) {
             int q = carry[u] + 1;
             int d = row[u] - q;
             carry[u] = q + (d & (d >> 31));
@@ -137,8 +137,8 @@ public final class ManhattanKernel {
     }
 
     /**
-     * {@code g[u]} for {@code u} in {@code [c0, c1)}: the distance to the nearest seed of the row (seeds outside
-     * the strip count), {@code far} in a row without seed.
+     * {@code g[u - c0]} for {@code u} in {@code [c0, c1)}: the distance to the nearest seed of the row (seeds
+     * outside the strip count), {@code far} in a row without seed.
      */
     private static void rowDistances(long[] bits, int o, int c0, int c1, int cols, int far, int[] g,
             Ramps ramps) {
@@ -150,35 +150,36 @@ public final class ManhattanKernel {
             if (right == cols) {
                 right = -1;
             }
-            gap(g, c, s, left, right, far, ramps);
+            gap(g, c0, c, s, left, right, far, ramps);
             if (s == c1) {
                 return;
             }
             int e = SeedBits.nextClear(bits, o, s, c1);
-            Arrays.fill(g, s, e, 0);
+            Arrays.fill(g, s - c0, e - c0, 0);
             left = e - 1;
             c = e;
         }
     }
 
     /**
-     * The cells {@code [a, b)} of a gap between the seeds at columns {@code left} and {@code right} (-1: none):
-     * {@code u - left} up to the middle (ties to the left), {@code right - u} after it, each a copy of a ramp.
+     * The cells {@code [a, b)} of a gap between the seeds at columns {@code left} and {@code right} (-1: none),
+     * into {@code g} from column {@code c0}: {@code u - left} up to the middle (ties to the left),
+     * {@code right - u} after it, each a copy of a ramp.
      */
-    private static void gap(int[] g, int a, int b, int left, int right, int far, Ramps ramps) {
+    private static void gap(int[] g, int c0, int a, int b, int left, int right, int far, Ramps ramps) {
         if (a >= b) {
             return;
         }
         if (left < 0 && right < 0) {
-            Arrays.fill(g, a, b, far);
+            Arrays.fill(g, a - c0, b - c0, far);
             return;
         }
         int split = right < 0 ? b : left < 0 ? a : Math.min(b, Math.max(a, ((left + right) >>> 1) + 1));
         if (split > a) {
-            System.arraycopy(ramps.up, a - left, g, a, split - a);
+            System.arraycopy(ramps.up, a - left, g, a - c0, split - a);
         }
         if (b > split) {
-            System.arraycopy(ramps.down, ramps.n - right + split, g, split, b - split);
+            System.arraycopy(ramps.down, ramps.n - right + split, g, split - c0, b - split);
         }
     }
 }

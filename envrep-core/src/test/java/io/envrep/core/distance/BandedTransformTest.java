@@ -18,7 +18,7 @@ import org.junit.jupiter.api.Test;
  * The kernels' code paths that small oracle grids do not reach: the parallel column pass in bands of rows (at least
  * 32 rows per band, so grids of 64 rows and more), whose bands learn the seeds above and below them from the other
  * bands, the Euclidean row pass by runs of equal column distance on grids with long runs, and the L1 kernel's
- * packed rows and strips of columns on grids wider than 64 cells.
+ * packed rows on grids wider than 64 cells.
  */
 class BandedTransformTest {
 
@@ -168,33 +168,48 @@ class BandedTransformTest {
 
     /**
      * The L1 kernel on grids wider than a word of seed bits (whole words and a tail, runs of seeds crossing words,
-     * rows without seed) with unknown cells counted both ways, against a breadth-first brushfire, sequentially and
-     * in strips of columns on a pool of four (the strips learn the seeds beyond their edges from the whole row).
+     * rows without seed) with unknown cells counted both ways, against a breadth-first brushfire: the obstacles'
+     * field, and through the L1 signed distance field the non-obstacles' too (its inside). Sequentially and on a
+     * pool of four, which the kernel uses for grids of more than 2^20 cells only (the last shape: two strips of
+     * columns; smaller grids split into strips are compared with the sequential kernel in
+     * {@code PackedKernelsParallelTest}).
      */
     @Test
     void manhattan_onWideGridsWithUnknownCells_equalsBrushfire() {
         Random random = new Random(20261216L);
-        int[][] shapes = {{300, 400}, {257, 1}, {1, 333}, {128, 513}, {411, 97}, {70, 2000}, {5, 64}, {9, 257}};
+        int[][] shapes = {{300, 400}, {257, 1}, {1, 333}, {128, 513}, {411, 97}, {70, 2000}, {5, 64}, {9, 257},
+            {1030, 1030}};
         for (UnknownCells unknown : UnknownCells.values()) {
             DistanceTransform.Options l1 = DistanceTransform.Options.of(DistanceMetric.MANHATTAN)
                     .withUnknownCells(unknown);
             DistanceTransform plain = DistanceTransform.of(l1);
-            DistanceTransform banded = DistanceTransform.of(l1.withParallelism(Parallelism.of(pool)));
+            DistanceTransform pooled = DistanceTransform.of(l1.withParallelism(Parallelism.of(pool)));
             for (int[] shape : shapes) {
-                for (int rectangles : new int[] {1, 12, 80}) {
-                    for (double noise : new double[] {0.0, 0.001, 0.05}) {
+                boolean large = (long) shape[0] * shape[1] > 1 << 20;
+                for (int rectangles : large ? new int[] {12} : new int[] {1, 12, 80}) {
+                    for (double noise : large ? new double[] {0.001} : new double[] {0.0, 0.001, 0.05}) {
                         OccupancyGrid grid = rectanglesAndNoise(random, shape[0], shape[1], rectangles, noise);
-                        int[] expected = brushfire(grid, unknown == UnknownCells.OCCUPIED);
+                        boolean unknownIsObstacle = unknown == UnknownCells.OCCUPIED;
+                        int[] toObstacles = brushfire(grid, s -> s == CellState.OCCUPIED
+                                || (unknownIsObstacle && s == CellState.UNKNOWN));
+                        int[] toFree = brushfire(grid, s -> s == CellState.FREE
+                                || (!unknownIsObstacle && s == CellState.UNKNOWN));
                         DistanceField a = plain.apply(grid);
-                        DistanceField b = banded.apply(grid);
+                        DistanceField b = pooled.apply(grid);
+                        SignedDistanceField sdf = SignedDistanceField.compute(grid, l1);
                         for (int r = 0; r < shape[0]; r++) {
                             for (int c = 0; c < shape[1]; c++) {
-                                int e = expected[r * shape[1] + c];
+                                int e = toObstacles[r * shape[1] + c];
                                 double want = e < 0 ? Double.POSITIVE_INFINITY : e;
                                 String where = shape[0] + " x " + shape[1] + ", " + rectangles + " rectangles, "
                                         + "noise " + noise + ", unknown " + unknown + " at (" + r + ", " + c + ")";
                                 assertEquals(want, a.distanceCells(r, c), where);
-                                assertEquals(want, b.distanceCells(r, c), "banded " + where);
+                                assertEquals(want, b.distanceCells(r, c), "pooled " + where);
+                                if (e == 0) {
+                                    int inside = toFree[r * shape[1] + c];
+                                    assertEquals(inside < 0 ? Double.NEGATIVE_INFINITY : -inside,
+                                            sdf.signedDistanceCells(r, c), "inside " + where);
+                                }
                             }
                         }
                     }
@@ -203,11 +218,8 @@ class BandedTransformTest {
         }
     }
 
-    /**
-     * 4-neighbour breadth-first search from every obstacle at once (occupied cells, and unknown ones if
-     * {@code unknownIsObstacle}); -1 where unreached.
-     */
-    private static int[] brushfire(OccupancyGrid grid, boolean unknownIsObstacle) {
+    /** 4-neighbour breadth-first search from every seed cell at once; -1 where unreached. */
+    private static int[] brushfire(OccupancyGrid grid, java.util.function.Predicate<CellState> seed) {
         int rows = grid.geometry().rows();
         int cols = grid.geometry().cols();
         int[] d = new int[rows * cols];
@@ -215,8 +227,7 @@ class BandedTransformTest {
         java.util.ArrayDeque<Integer> queue = new java.util.ArrayDeque<>();
         for (int r = 0; r < rows; r++) {
             for (int c = 0; c < cols; c++) {
-                CellState state = grid.state(r, c);
-                if (state == CellState.OCCUPIED || (unknownIsObstacle && state == CellState.UNKNOWN)) {
+                if (seed.test(grid.state(r, c))) {
                     d[r * cols + c] = 0;
                     queue.add(r * cols + c);
                 }
