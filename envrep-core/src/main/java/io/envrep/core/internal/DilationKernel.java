@@ -33,10 +33,9 @@ public final class DilationKernel {
     private static final int BANDS_PER_WORKER = 2;
     /**
      * The parallel kernel takes one worker per this many cells or part of them (so a grid of up to 2^20 cells runs
-     * on one). DESIGN NOTE: on the 2-core VM, the pool of 2 against the
-     * calling thread (output reused, medians of 400, 100 and 1 000, interleaved in one JVM): 1.19 against
-     * 1.14-1.18 ms at 1024^2, 0.39 against 0.37 ms at 512^2 (nothing gained), 3.3-3.6 against 4.1-4.2 ms at
-     * 2048^2.
+     * on one). DESIGN NOTE: on the 2-core VM, the pool of 2 against the calling thread (output reused, interleaved
+     * in one JVM, medians of 400, 1 000 and 100): 1.19 against 1.14-1.18 ms at 1024^2 and 0.39 against 0.37 ms at
+     * 512^2 (nothing gained), 3.3-3.6 against 4.1-4.2 ms at 2048^2.
      */
     private static final long MIN_PARALLEL_CELLS = 1L << 20;
 

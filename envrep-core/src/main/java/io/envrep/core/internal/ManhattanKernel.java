@@ -15,20 +15,20 @@ import java.util.concurrent.ForkJoinPool;
  * ramp copied per half of each gap between seeds, and a sweep up that writes the output and one down that
  * reads and rewrites it (twice the memory traffic of writing it once). JMH {@code DistanceBenchmark.brushfireL1}
  * on the office maps, the jars before and after, one after the other: at 1024^2 2.89 against 4.10 ms on one
- * thread and 2.98 against 3.49 with a pool of two (which this kernel runs on one worker at that size); but at 4096^2 48.2 against 44.7 ms and 36.6 against 32.3, and at 8192^2
- * (stand-alone medians of 8, one thread) 187 against 113-167 ms, where the second pass's traffic outweighs the
- * vectorised sweeps. One kernel is kept for all sizes: each is below OpenCV's {@code DIST_L1} in
- * docs/benchmarks.md. Bands of rows that each run both passes and then repair their edges from the other
- * bands' results were slower still (at 4096^2 56-71 ms: the repairs reach deep into rooms that span a band edge).
+ * thread and 2.98 against 3.49 with a pool of two (which this kernel runs on one worker at that size); but at
+ * 4096^2 48.2 against 44.7 ms and 36.6 against 32.3, and at 8192^2 (stand-alone medians of 8, one thread) 187
+ * against 113-167 ms, where the second pass's traffic outweighs the vectorised sweeps. One kernel is kept for
+ * all sizes: each is below OpenCV's {@code DIST_L1} in docs/benchmarks.md. Bands of rows that each run both
+ * passes and then repair their edges from the other bands' results were slower still (at 4096^2 56-71 ms: the
+ * repairs reach deep into rooms that span a band edge).
  */
 public final class ManhattanKernel {
 
     /**
      * The parallel kernel takes one worker per this many cells or part of them (so a grid of up to 2^20 cells runs
-     * on one). DESIGN NOTE: on the 2-core VM, two strips of an
-     * office map against one, the output reused: 1.75-1.96 against 1.80-1.87 ms at 1024^2 (nothing gained: the
-     * per-row work of a strip shrinks less than its width), 3.35 against 3.66 ms at 1448^2, 4.6 against 7.0 ms at
-     * 2048^2 (medians of 150, 300 and 100, interleaved in one JVM).
+     * on one). DESIGN NOTE: on the 2-core VM, two strips of an office map against one, the output reused:
+     * 1.75-1.96 against 1.80-1.87 ms at 1024^2 (nothing gained: the per-row work of a strip shrinks less than its
+     * width), 3.35 against 3.66 ms at 1448^2, 4.6 against 7.0 ms at 2048^2 (medians of 300, 150 and 100).
      */
     private static final long MIN_PARALLEL_CELLS = 1L << 20;
 
