@@ -126,10 +126,8 @@ public final class DistanceTransform {
         Objects.requireNonNull(grid, "grid");
         GridGeometry g = grid.geometry();
         DistanceKernels.requireFits(options.metric(), g.rows(), g.cols());
-        int[] out = new int[g.cellCount()];
-        DistanceKernels.transform(options.metric(), grid.codesView(), g.rows(), g.cols(),
-                DistanceKernels.seedFlags(options.unknownCells(), true), out,
-                options.parallelism().pool().orElse(null));
+        int[] out = DistanceKernels.transform(options.metric(), grid.codesView(), g.rows(), g.cols(),
+                DistanceKernels.seedFlags(options.unknownCells(), true), options.parallelism().pool().orElse(null));
         return new DistanceField(g, options.metric(), out, null);
     }
 

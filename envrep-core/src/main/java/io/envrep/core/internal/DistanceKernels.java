@@ -53,17 +53,43 @@ public final class DistanceKernels {
      */
     public static void transform(DistanceMetric metric, byte[] codes, int rows, int cols, boolean[] seed, int[] out,
             ForkJoinPool pool) {
+        transform(metric, codes, rows, cols, seed, () -> out, pool);
+    }
+
+    /**
+     * {@link #transform(DistanceMetric, byte[], int, int, boolean[], int[], ForkJoinPool)} into a new array, which the
+     * Euclidean kernel on a pool allocates while the pool finds the seed runs (the zeroing of a fresh array is
+     * serial: 0.46-0.49 ms for 4 MB on the 2-core VM).
+     *
+     * @param metric the metric
+     * @param codes  cell codes, row-major; not modified; for Manhattan those of an occupancy grid (0, 1, 255)
+     * @param rows   number of rows
+     * @param cols   number of columns
+     * @param seed   256 flags, indexed by unsigned code; not modified
+     * @param pool   the pool, or null for sequential
+     * @return the squared distances (Euclidean) or distances (brushfire) in cells, {@code rows * cols}
+     * @throws IllegalArgumentException if the grid is too large for the metric's kernel
+     */
+    public static int[] transform(DistanceMetric metric, byte[] codes, int rows, int cols, boolean[] seed,
+            ForkJoinPool pool) {
+        int[][] out = new int[1][];
+        transform(metric, codes, rows, cols, seed, () -> out[0] = new int[rows * cols], pool);
+        return out[0];
+    }
+
+    private static void transform(DistanceMetric metric, byte[] codes, int rows, int cols, boolean[] seed,
+            java.util.function.Supplier<int[]> output, ForkJoinPool pool) {
         requireFits(metric, rows, cols);
         switch (metric) {
             case EUCLIDEAN:
-                squaredEuclidean(codes, rows, cols, seed, out, null, pool);
+                euclideanByRuns(codes, rows, cols, seed, output, pool);
                 break;
             case MANHATTAN:
                 ManhattanKernel.manhattan(codes, rows, cols, seed[CellState.FREE.code()],
-                        seed[CellState.OCCUPIED.code()], seed[CellState.UNKNOWN.code()], out, pool);
+                        seed[CellState.OCCUPIED.code()], seed[CellState.UNKNOWN.code()], output.get(), pool);
                 break;
             case CHESSBOARD:
-                chessboard(codes, rows, cols, seed, out);
+                chessboard(codes, rows, cols, seed, output.get());
                 break;
             default:
                 throw new IllegalArgumentException("unknown metric " + metric);
@@ -98,20 +124,7 @@ public final class DistanceKernels {
             ForkJoinPool pool) {
         final int none = rows;
         if (features == null) {
-            int[] index = indices(cols);
-            int unseededSet = columnsThenRows(codes, rows, cols, new boolean[][] {seed}, none, pool, () -> {
-                RunScratch scratch = new RunScratch(cols, index);
-                int[] row = new int[cols];
-                return (block, top, count) -> {
-                    for (int i = 0; i < count; i++) {
-                        euclideanRowByRuns(block.distances[0][i], block.changes[0][i], row, cols, none, scratch);
-                        System.arraycopy(row, 0, out, (top + i) * cols, cols);
-                    }
-                };
-            });
-            if (unseededSet >= 0) {
-                java.util.Arrays.fill(out, NO_SEED);
-            }
+            euclideanByRuns(codes, rows, cols, seed, () -> out, pool);
             return;
         }
         if (pool == null) {
@@ -138,6 +151,35 @@ public final class DistanceKernels {
     }
 
     /**
+     * The squared Euclidean transform by the row pass by runs, into the array that {@code output} gives: on a pool
+     * it is asked for while the pool finds the seed runs, so that a new array's zeroing overlaps them. DESIGN
+     * NOTE: with a pool of 2, against allocating first, 3.59-4.20 against 3.86-4.72 ms at 1024^2 and 34.7-35.0
+     * against 36.8-38.1 ms at 4096^2 (office maps, both in one JVM, calls interleaved, medians of 400 and 30).
+     */
+    private static void euclideanByRuns(byte[] codes, int rows, int cols, boolean[] seed,
+            java.util.function.Supplier<int[]> output, ForkJoinPool pool) {
+        final int none = rows;
+        int[] index = indices(cols);
+        int[][] target = new int[1][];
+        int unseededSet = columnsThenRows(codes, rows, cols, new boolean[][] {seed}, none, pool,
+                () -> target[0] = output.get(), () -> {
+                    int[] out = target[0];
+                    RunScratch scratch = new RunScratch(cols, index);
+                    int[] row = new int[cols];
+                    return (block, top, count) -> {
+                        for (int i = 0; i < count; i++) {
+                            euclideanRowByRuns(block.distances[0][i], block.changes[0][i], row, cols, none,
+                                    scratch);
+                            System.arraycopy(row, 0, out, (top + i) * cols, cols);
+                        }
+                    };
+                });
+        if (unseededSet >= 0) {
+            java.util.Arrays.fill(target[0], NO_SEED);
+        }
+    }
+
+    /**
      * The exact signed squared Euclidean distance of cell centres in one pass: for every cell the squared distance
      * to the nearest {@code outside} seed minus the squared distance to the nearest {@code inside} seed, in squared
      * cells ({@link #squaredEuclidean} of each, subtracted). For complementary seed sets (obstacles and the rest)
@@ -161,7 +203,7 @@ public final class DistanceKernels {
         requireEuclideanFits(rows, cols);
         final int none = rows;
         int[] index = indices(cols);
-        return columnsThenRows(codes, rows, cols, new boolean[][] {outside, inside}, none, pool, () -> {
+        return columnsThenRows(codes, rows, cols, new boolean[][] {outside, inside}, none, pool, () -> { }, () -> {
             RunScratch scratch = new RunScratch(cols, index);
             int[] plus = new int[cols];
             int[] minus = new int[cols];
@@ -422,28 +464,37 @@ public final class DistanceKernels {
      * per column the last seed above each band and the first seed below it come from the bands' first and last
      * seed rows, so every cell gets the same integer as sequentially.
      *
-     * @param seeds the seed sets, each 256 flags indexed by unsigned code; the worker gets each set's distances
+     * @param seeds     the seed sets, each 256 flags indexed by unsigned code; the worker gets each set's distances
+     * @param meanwhile run on the calling thread while the pool finds the seed runs (before them when sequential)
      * @return -1 if every set has a seed; else the first set without any (nothing is written then)
      */
     private static int columnsThenRows(byte[] codes, int rows, int cols, boolean[][] seeds, int none,
-            ForkJoinPool pool, RowPass pass) {
+            ForkJoinPool pool, Runnable meanwhile, RowPass pass) {
         int sets = seeds.length;
-        int bands = pool == null ? 1 : Math.max(1, Math.min(4 * pool.getParallelism(), rows / MIN_BAND_ROWS));
+        int wanted = pool == null ? 1 : Math.max(1, Math.min(4 * pool.getParallelism(), rows / MIN_BAND_ROWS));
         // a band's events take at most 1.5 ints per cell: bands of at most 2^29 cells keep them (and the doubling
         // of their array) within an int array
-        bands = (int) Math.min(rows, Math.max(bands, ((long) rows * cols + MAX_BAND_CELLS - 1) / MAX_BAND_CELLS));
+        int bands = (int) Math.min(rows, Math.max(wanted, ((long) rows * cols + MAX_BAND_CELLS - 1) / MAX_BAND_CELLS));
         int[] tops = new int[bands + 1];
         for (int b = 0; b <= bands; b++) {
             tops[b] = (int) ((long) rows * b / bands);
         }
         SeedRuns[][] runs = new SeedRuns[bands][sets];
-        Bands.run(pool, bands, 1, (b0, b1) -> {
+        Runnable findRuns = () -> Bands.run(pool, bands, 1, (b0, b1) -> {
             for (int b = b0; b < b1; b++) {
                 for (int k = 0; k < sets; k++) {
                     runs[b][k] = new SeedRuns(codes, cols, seeds[k], tops[b], tops[b + 1]);
                 }
             }
         });
+        if (pool == null) {
+            meanwhile.run();
+            findRuns.run();
+        } else {
+            java.util.concurrent.ForkJoinTask<?> found = pool.submit(findRuns);
+            meanwhile.run();
+            found.join();
+        }
         // above[b][k][c]: the last seed row of set k above band b (-none if none); below[b][k][c]: the first seed
         // row under it (rows + none if none, so that S - r > none)
         int[][][] above = new int[bands][sets][cols];

@@ -69,10 +69,13 @@ class DistanceTransformTest {
     void transform_ofGridWithoutObstacles_isInfiniteEverywhere() {
         OccupancyGrid free = OccupancyGrid.filled(GridGeometry.of(4, 6, 0.1), CellState.FREE);
         for (DistanceMetric m : DistanceMetric.values()) {
-            DistanceField f = DistanceTransform.of(DistanceTransform.Options.of(m)).apply(free);
-            assertTrue(f.isInfinite());
-            assertEquals(Double.POSITIVE_INFINITY, f.distanceMeters(3, 5));
-            assertEquals(Long.MAX_VALUE, f.squaredDistanceCells(0, 0));
+            for (Parallelism where : new Parallelism[] {Parallelism.sequential(), Parallelism.commonPool()}) {
+                DistanceField f = DistanceTransform.of(DistanceTransform.Options.of(m).withParallelism(where))
+                        .apply(free);
+                assertTrue(f.isInfinite());
+                assertEquals(Double.POSITIVE_INFINITY, f.distanceMeters(3, 5));
+                assertEquals(Long.MAX_VALUE, f.squaredDistanceCells(0, 0));
+            }
         }
     }
 
