@@ -72,25 +72,27 @@ public final class DistanceKernels {
      */
     public static int[] transform(DistanceMetric metric, byte[] codes, int rows, int cols, boolean[] seed,
             ForkJoinPool pool) {
-        int[][] out = new int[1][];
-        transform(metric, codes, rows, cols, seed, () -> out[0] = new int[rows * cols], pool);
-        return out[0];
+        return transform(metric, codes, rows, cols, seed, () -> new int[rows * cols], pool);
     }
 
-    private static void transform(DistanceMetric metric, byte[] codes, int rows, int cols, boolean[] seed,
+    /** The kernel of a metric into the array {@code output} gives (asked for once); returns that array. */
+    private static int[] transform(DistanceMetric metric, byte[] codes, int rows, int cols, boolean[] seed,
             java.util.function.Supplier<int[]> output, ForkJoinPool pool) {
         requireFits(metric, rows, cols);
         switch (metric) {
             case EUCLIDEAN:
-                euclideanByRuns(codes, rows, cols, seed, output, pool);
-                break;
-            case MANHATTAN:
+                return euclideanByRuns(codes, rows, cols, seed, output, pool);
+            case MANHATTAN: {
+                int[] out = output.get();
                 ManhattanKernel.manhattan(codes, rows, cols, seed[CellState.FREE.code()],
-                        seed[CellState.OCCUPIED.code()], seed[CellState.UNKNOWN.code()], output.get(), pool);
-                break;
-            case CHESSBOARD:
-                chessboard(codes, rows, cols, seed, output.get());
-                break;
+                        seed[CellState.OCCUPIED.code()], seed[CellState.UNKNOWN.code()], out, pool);
+                return out;
+            }
+            case CHESSBOARD: {
+                int[] out = output.get();
+                chessboard(codes, rows, cols, seed, out);
+                return out;
+            }
             default:
                 throw new IllegalArgumentException("unknown metric " + metric);
         }
@@ -155,8 +157,10 @@ public final class DistanceKernels {
      * it is asked for while the pool finds the seed runs, so that a new array's zeroing overlaps them. DESIGN
      * NOTE: with a pool of 2, against allocating first, 3.59-4.20 against 3.86-4.72 ms at 1024^2 and 34.7-35.0
      * against 36.8-38.1 ms at 4096^2 (office maps, both in one JVM, calls interleaved, medians of 400 and 30).
+     *
+     * @return the array {@code output} gave
      */
-    private static void euclideanByRuns(byte[] codes, int rows, int cols, boolean[] seed,
+    private static int[] euclideanByRuns(byte[] codes, int rows, int cols, boolean[] seed,
             java.util.function.Supplier<int[]> output, ForkJoinPool pool) {
         final int none = rows;
         int[] index = indices(cols);
@@ -177,6 +181,7 @@ public final class DistanceKernels {
         if (unseededSet >= 0) {
             java.util.Arrays.fill(target[0], NO_SEED);
         }
+        return target[0];
     }
 
     /**
