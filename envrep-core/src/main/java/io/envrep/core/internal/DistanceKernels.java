@@ -475,65 +475,158 @@ public final class DistanceKernels {
      */
     private static int columnsThenRows(byte[] codes, int rows, int cols, boolean[][] seeds, int none,
             ForkJoinPool pool, Runnable meanwhile, RowPass pass) {
-        int sets = seeds.length;
-        int wanted = pool == null ? 1 : Math.max(1, Math.min(4 * pool.getParallelism(), rows / MIN_BAND_ROWS));
+        int wanted = pool == null ? 1
+                : Math.max(1, Math.min(BANDS_PER_WORKER * pool.getParallelism(), rows / MIN_BAND_ROWS));
         // a band's events take at most 1.5 ints per cell: bands of at most 2^29 cells keep them (and the doubling
         // of their array) within an int array
         int bands = (int) Math.min(rows, Math.max(wanted, ((long) rows * cols + MAX_BAND_CELLS - 1) / MAX_BAND_CELLS));
-        int[] tops = new int[bands + 1];
-        for (int b = 0; b <= bands; b++) {
-            tops[b] = (int) ((long) rows * b / bands);
-        }
-        SeedRuns[][] runs = new SeedRuns[bands][sets];
-        Runnable findRuns = () -> Bands.run(pool, bands, 1, (b0, b1) -> {
-            for (int b = b0; b < b1; b++) {
-                for (int k = 0; k < sets; k++) {
-                    runs[b][k] = new SeedRuns(codes, cols, seeds[k], tops[b], tops[b + 1]);
-                }
-            }
-        });
+        RunsThenRows stages = new RunsThenRows(codes, rows, cols, seeds, none, bands, pass);
         if (pool == null) {
             meanwhile.run();
-            findRuns.run();
-        } else {
-            java.util.concurrent.ForkJoinTask<?> found = pool.submit(findRuns);
-            meanwhile.run();
-            found.join();
+            stages.released = true;
+            stages.work();
+            return stages.unseeded;
         }
+        int workers = Math.min(pool.getParallelism(), bands);
+        java.util.List<java.util.concurrent.ForkJoinTask<?>> tasks = new java.util.ArrayList<>();
+        for (int i = 0; i < workers; i++) {
+            tasks.add(java.util.concurrent.ForkJoinTask.adapt(stages::work));
+        }
+        java.util.concurrent.ForkJoinTask<?> all = pool.submit(() -> java.util.concurrent.ForkJoinTask.invokeAll(tasks));
+        try {
+            meanwhile.run();
+        } catch (RuntimeException | Error e) {
+            stages.failed = true;
+            throw e;
+        } finally {
+            stages.released = true;
+            all.join();
+        }
+        return stages.unseeded;
+    }
+
+    /** Bands of rows per pool worker in {@link #columnsThenRows}, claimed one at a time. */
+    private static final int BANDS_PER_WORKER = 4;
+    /** Envelope intervals at least this long are filled by a loop that C2 vectorises, shorter ones 8 cells a step. */
+    private static final int FILL_LOOP = 64;
+
+    /**
+     * The two stages of {@link #columnsThenRows} on bands of rows, shared by the tasks that run them: every task
+     * claims bands to find the seed runs of, the one that finishes the last band joins the bands (the seeds above
+     * and below each band), and then every task claims bands to run the row pass on, once the output exists.
+     * DESIGN NOTE: one task per worker that claims bands, and waits between the stages yielding the processor,
+     * instead of a fork-join per stage: on the 2-core VM a parked thread often took 0.1-2 ms to start again (the
+     * second of two unparked threads: median 80-90 us, 90th percentile 1.3-1.6 ms), and that happened once per
+     * stage. A task that starts late finds fewer bands left; one task alone does them all, so no stage waits for a
+     * task that has not started (nor deadlocks when the caller's join is the only thread that runs them). With a
+     * pool of 2: 3.72-3.75 against 4.23-4.33 ms at 1024^2, no change at 4096^2 (41-43 ms; office maps, the jars in
+     * one JVM, calls interleaved, medians of 300 and 30).
+     */
+    private static final class RunsThenRows {
+        final byte[] codes;
+        final int rows;
+        final int cols;
+        final boolean[][] seeds;
+        final int none;
+        final int bands;
+        final RowPass pass;
+        final int[] tops;
+        final SeedRuns[][] runs;
         // above[b][k][c]: the last seed row of set k above band b (-none if none); below[b][k][c]: the first seed
         // row under it (rows + none if none, so that S - r > none)
-        int[][][] above = new int[bands][sets][cols];
-        int[][][] below = new int[bands][sets][cols];
-        for (int k = 0; k < sets; k++) {
-            java.util.Arrays.fill(above[0][k], -none);
-            for (int b = 1; b < bands; b++) {
-                int[] last = runs[b - 1][k].last;
-                for (int c = 0; c < cols; c++) {
-                    above[b][k][c] = last[c] >= 0 ? last[c] : above[b - 1][k][c];
+        final int[][][] above;
+        final int[][][] below;
+        final java.util.concurrent.atomic.AtomicInteger nextRuns = new java.util.concurrent.atomic.AtomicInteger();
+        final java.util.concurrent.atomic.AtomicInteger runsDone = new java.util.concurrent.atomic.AtomicInteger();
+        final java.util.concurrent.atomic.AtomicInteger nextRows = new java.util.concurrent.atomic.AtomicInteger();
+        /** Set once the bands are joined ({@code above}, {@code below}, {@code unseeded} written before). */
+        volatile boolean joined;
+        /** Set once the caller's {@code meanwhile} has run (the row pass may write the output). */
+        volatile boolean released;
+        /** Set when a task or the caller failed: the others stop waiting. */
+        volatile boolean failed;
+        /** -1, or the first seed set without any seed (written before {@code joined} opens). */
+        int unseeded = -1;
+
+        RunsThenRows(byte[] codes, int rows, int cols, boolean[][] seeds, int none, int bands, RowPass pass) {
+            this.codes = codes;
+            this.rows = rows;
+            this.cols = cols;
+            this.seeds = seeds;
+            this.none = none;
+            this.bands = bands;
+            this.pass = pass;
+            tops = new int[bands + 1];
+            for (int b = 0; b <= bands; b++) {
+                tops[b] = (int) ((long) rows * b / bands);
+            }
+            runs = new SeedRuns[bands][seeds.length];
+            above = new int[bands][][];
+            below = new int[bands][][];
+        }
+
+        void work() {
+            try {
+                for (int b; (b = nextRuns.getAndIncrement()) < bands;) {
+                    for (int k = 0; k < seeds.length; k++) {
+                        runs[b][k] = new SeedRuns(codes, cols, seeds[k], tops[b], tops[b + 1]);
+                    }
+                    if (runsDone.incrementAndGet() == bands) {
+                        joinBands();
+                        joined = true;
+                    }
                 }
-            }
-            java.util.Arrays.fill(below[bands - 1][k], rows + none);
-            for (int b = bands - 2; b >= 0; b--) {
-                int[] first = runs[b + 1][k].first;
-                for (int c = 0; c < cols; c++) {
-                    below[b][k][c] = first[c] >= 0 ? first[c] : below[b + 1][k][c];
+                while (!(joined && released) && !failed) {
+                    Thread.yield();
                 }
-            }
-            boolean seeded = false;
-            int[] lastBand = runs[bands - 1][k].last;
-            for (int c = 0; c < cols && !seeded; c++) {
-                seeded = lastBand[c] >= 0 || above[bands - 1][k][c] >= 0;
-            }
-            if (!seeded) {
-                return k;
+                if (unseeded >= 0 || failed) {
+                    return;
+                }
+                RowWorker worker = null;
+                for (int b; (b = nextRows.getAndIncrement()) < bands;) {
+                    if (worker == null) {
+                        worker = pass.worker();
+                    }
+                    verticalRows(runs[b], cols, none, above[b], below[b], worker);
+                }
+            } catch (RuntimeException | Error e) {
+                failed = true;
+                throw e;
             }
         }
-        Bands.run(pool, bands, 1, (b0, b1) -> {
-            for (int b = b0; b < b1; b++) {
-                verticalRows(runs[b], cols, none, above[b], below[b], pass.worker());
+
+        private void joinBands() {
+            int sets = seeds.length;
+            for (int b = 0; b < bands; b++) {
+                above[b] = new int[sets][cols];
+                below[b] = new int[sets][cols];
             }
-        });
-        return -1;
+            for (int k = 0; k < sets; k++) {
+                java.util.Arrays.fill(above[0][k], -none);
+                for (int b = 1; b < bands; b++) {
+                    int[] last = runs[b - 1][k].last;
+                    for (int c = 0; c < cols; c++) {
+                        above[b][k][c] = last[c] >= 0 ? last[c] : above[b - 1][k][c];
+                    }
+                }
+                java.util.Arrays.fill(below[bands - 1][k], rows + none);
+                for (int b = bands - 2; b >= 0; b--) {
+                    int[] first = runs[b + 1][k].first;
+                    for (int c = 0; c < cols; c++) {
+                        below[b][k][c] = first[c] >= 0 ? first[c] : below[b + 1][k][c];
+                    }
+                }
+                boolean seeded = false;
+                int[] lastBand = runs[bands - 1][k].last;
+                for (int c = 0; c < cols && !seeded; c++) {
+                    seeded = lastBand[c] >= 0 || above[bands - 1][k][c] >= 0;
+                }
+                if (!seeded) {
+                    unseeded = k;
+                    return;
+                }
+            }
+        }
     }
 
     /**
@@ -631,8 +724,8 @@ public final class DistanceKernels {
         final int[] height;
 
         RunScratch(int cols, int[] index) {
-            nearest = new int[cols];
-            height = new int[cols];
+            nearest = new int[cols + 7];
+            height = new int[cols + 7];
             sites = new int[cols];
             site = new int[cols];
             start = new int[cols + 1];
@@ -727,15 +820,41 @@ public final class DistanceKernels {
         }
         start[k + 1] = cols;
         // every cell's envelope site and its height, then one loop over the whole row: the intervals are short
-        // (26 cells on average at 1024^2), too short for the vectorised part of a loop per interval
+        // (26 cells on average at 1024^2), too short for the vectorised part of a loop per interval. Short ones
+        // are filled 8 cells a step, up to 7 cells past their end (the next interval overwrites them; the scratch
+        // has 7 cells more): the sequential EDT took 5.9-6.0 against 6.3-6.6 ms at 1024^2; 8 a step for every
+        // interval made 4096^2 (intervals of 100 cells on average) 12 % slower (medians of 300 and 20, the jars in
+        // one JVM, calls interleaved)
         int[] nearest = scratch.nearest;
         int[] height = scratch.height;
         for (int j = 0; j <= k; j++) {
             int s = site[j];
             int h = g[s] * g[s];
-            for (int u = start[j], to = start[j + 1]; u < to; u++) {
+            int to = start[j + 1];
+            if (to - start[j] >= FILL_LOOP) {
+                for (int u = start[j]; u < to; u++) {
+                    nearest[u] = s;
+                    height[u] = h;
+                }
+                continue;
+            }
+            for (int u = start[j]; u < to; u += 8) {
                 nearest[u] = s;
+                nearest[u + 1] = s;
+                nearest[u + 2] = s;
+                nearest[u + 3] = s;
+                nearest[u + 4] = s;
+                nearest[u + 5] = s;
+                nearest[u + 6] = s;
+                nearest[u + 7] = s;
                 height[u] = h;
+                height[u + 1] = h;
+                height[u + 2] = h;
+                height[u + 3] = h;
+                height[u + 4] = h;
+                height[u + 5] = h;
+                height[u + 6] = h;
+                height[u + 7] = h;
             }
         }
         // min(g(u)^2, e) where g(u) < none, else e (a column without seed has no own term): below none, g(u)^2 <=

@@ -56,4 +56,44 @@ class ParallelTransformTest {
             }
         }
     }
+
+    @Test
+    void parallelEdt_calledFromInsideThePool_completesAndIsIdenticalToSequential() throws Exception {
+        // the caller's join runs the transform's tasks itself when no other worker is free: a pool of one whose only
+        // worker asks, and a pool of two whose other worker is held busy until the transform is done
+        OccupancyGrid grid = RandomGrids.random(new Random(7L), 900, 700, 0.05, 0.02);
+        int[] expected = DistanceTransform.compute(grid).copyStoredValues();
+        ForkJoinPool single = new ForkJoinPool(1);
+        try {
+            DistanceTransform pooled = DistanceTransform.of(
+                    DistanceTransform.Options.DEFAULT.withParallelism(Parallelism.of(single)));
+            int[] got = single.submit(() -> pooled.apply(grid).copyStoredValues())
+                    .get(60, java.util.concurrent.TimeUnit.SECONDS);
+            assertArrayEquals(expected, got);
+        } finally {
+            single.shutdownNow();
+        }
+        ForkJoinPool pair = new ForkJoinPool(2);
+        try {
+            java.util.concurrent.CountDownLatch done = new java.util.concurrent.CountDownLatch(1);
+            java.util.concurrent.CountDownLatch busy = new java.util.concurrent.CountDownLatch(1);
+            pair.execute(() -> {
+                busy.countDown();
+                try {
+                    done.await();
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+            });
+            busy.await();
+            DistanceTransform pooled = DistanceTransform.of(
+                    DistanceTransform.Options.DEFAULT.withParallelism(Parallelism.of(pair)));
+            int[] got = pair.submit(() -> pooled.apply(grid).copyStoredValues())
+                    .get(60, java.util.concurrent.TimeUnit.SECONDS);
+            done.countDown();
+            assertArrayEquals(expected, got);
+        } finally {
+            pair.shutdownNow();
+        }
+    }
 }
