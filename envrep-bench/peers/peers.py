@@ -64,6 +64,14 @@ def scipy_sdf(grid):
     return sdf
 
 
+def cv2_sdf(grid_u8, free_u8):
+    """The same SDF from OpenCV: two precise L2 transforms (cv2 measures to the zero cells)."""
+    sdf = cv2.distanceTransform(free_u8, cv2.DIST_L2, cv2.DIST_MASK_PRECISE) * RES
+    occ = grid_u8 != 0
+    sdf[occ] = -(cv2.distanceTransform(grid_u8, cv2.DIST_L2, cv2.DIST_MASK_PRECISE) * RES)[occ]
+    return sdf
+
+
 def check(warnings, name, ok, detail):
     """Records a failed correctness check as a warning line (printed now and in the report)."""
     if not ok:
@@ -93,6 +101,8 @@ def time_map(path):
     ref_l1 = ndimage.distance_transform_cdt(grid == 0, metric="taxicab")
     err = float(np.max(np.abs(cv_l1 - ref_l1)))
     check(warnings, name, err == 0, f"cv2 DIST_L1 differs from scipy taxicab cdt by up to {err:.4g} cells")
+    err = float(np.max(np.abs(cv2_sdf(grid_u8, free_u8) - scipy_sdf(grid)))) / RES
+    check(warnings, name, err <= 1e-3, f"cv2 sdf (2x L2 precise) differs from scipy's by up to {err:.4g} cells")
     del ref, cv_l2, dil, want, cv_l1, ref_l1
 
     rows = []
@@ -108,6 +118,7 @@ def time_map(path):
     for t in (1, 2):
         add("cv2 distanceTransform L2 precise", "edt", t,
             lambda: cv2.distanceTransform(free_u8, cv2.DIST_L2, cv2.DIST_MASK_PRECISE), t)
+        add("cv2 sdf (2x L2 precise)", "sdf", t, lambda: cv2_sdf(grid_u8, free_u8), t)
         add("cv2 dilate 13x13 disc", "inflateDisc", t, lambda: cv2.dilate(grid_u8, DISC), t)
         add("cv2 distanceTransform L1", "brushfireL1", t, lambda: cv2.distanceTransform(free_u8, cv2.DIST_L1, 3), t)
     return rows, warnings

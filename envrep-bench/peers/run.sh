@@ -73,7 +73,7 @@ if [ "$DISTANCE" = 1 ]; then
     DIR="$OUT/round-$round"
     mkdir -p "$DIR"
     echo "== round $round of $ROUNDS"
-    # 3. Peers: scipy edt / sdf (1 thread), OpenCV L2 precise, dilate, L1 at 1 and 2 threads.
+    # 3. Peers: scipy edt / sdf (1 thread), OpenCV L2 precise, its sdf (two of them), dilate, L1 at 1 and 2 threads.
     "$PY" "$HERE/peers.py" time "$DIR" "${MAPS[@]}"
 
     # 4. envrep: the four methods that have a peer, threads 1 and 2, one fork per map (size unused with map=).
