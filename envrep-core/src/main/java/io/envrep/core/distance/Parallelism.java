@@ -7,8 +7,8 @@ import java.util.concurrent.ForkJoinPool;
 /**
  * Where a kernel runs: on the calling thread (the default), or in bands on a {@link ForkJoinPool}. Parallel
  * kernels are deterministic and give results identical to the sequential ones. A kernel may use fewer workers
- * than the pool has, or run on one, where the grid is too small for more to pay (the Manhattan and disc kernels:
- * one worker per 2^20 cells or part of them, so a grid of up to 2^20 cells runs on one).
+ * than the pool has, or run on one, where the grid is too small for more to pay (the Manhattan kernel: one worker
+ * per 2^20 cells or part of them, so a grid of up to 2^20 cells runs on one; the disc kernel: one per 2^19).
  */
 public final class Parallelism {
 

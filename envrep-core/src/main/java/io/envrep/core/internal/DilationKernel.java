@@ -20,7 +20,8 @@ import java.util.concurrent.ForkJoinPool;
  * calls interleaved, medians of 1 125 and 75). By operation count (not a measurement), about
  * {@code (2R + 1 + 5 k) / 64} word operations per cell for k distinct half-widths; one bit per cell per distinct
  * half-width of scratch. With a pool, bands of rows run each of the two passes (packing and the horizontal
- * dilations; the vertical OR and unpacking), on one worker per {@link #MIN_PARALLEL_CELLS} cells or part of them.
+ * dilations; the vertical OR and unpacking) as {@link StagedBands} stages, on one worker per
+ * {@link #MIN_PARALLEL_CELLS} cells or part of them.
  */
 public final class DilationKernel {
 
@@ -32,12 +33,16 @@ public final class DilationKernel {
     /** Bands per pool worker of the parallel kernel. */
     private static final int BANDS_PER_WORKER = 2;
     /**
-     * The parallel kernel takes one worker per this many cells or part of them (so a grid of up to 2^20 cells runs
-     * on one). DESIGN NOTE: on the 2-core VM, the pool of 2 against the calling thread (output reused, interleaved
-     * in one JVM, medians of 400, 1 000 and 100): 1.19 against 1.14-1.18 ms at 1024^2 and 0.39 against 0.37 ms at
-     * 512^2 (nothing gained), 3.3-3.6 against 4.1-4.2 ms at 2048^2.
+     * The parallel kernel takes one worker per this many cells or part of them (so a grid of up to 2^19 cells runs
+     * on one, on the calling thread). DESIGN NOTE: on the 2-core VM, with a fork-join per pass, the pool of 2
+     * against the calling thread (output reused, interleaved in one JVM, medians of 400, 1 000 and 100): 1.19
+     * against 1.14-1.18 ms at 1024^2 and 0.39 against 0.37 ms at 512^2 (nothing gained), 3.3-3.6 against 4.1-4.2
+     * ms at 2048^2. With the passes as {@link StagedBands} stages (DiscInflation.inflate, r = 0.30 m, the jars in one
+     * JVM, calls interleaved, medians of 1 000, 1 500 and 300): 1.36-1.45 against 1.53-1.62 ms at 1024^2 (two
+     * workers against the calling thread), 0.83-0.89 against 0.88-0.90 ms at 724^2 (2^19 cells, nothing gained), and
+     * 4.56-4.67 against 4.83-5.29 ms at 2048^2 (two workers each, against a fork-join per pass).
      */
-    private static final long MIN_PARALLEL_CELLS = 1L << 20;
+    private static final long MIN_PARALLEL_CELLS = 1L << 19;
 
     private static final VarHandle LONGS = MethodHandles.byteArrayViewVarHandle(long[].class,
             ByteOrder.LITTLE_ENDIAN);
@@ -136,29 +141,37 @@ public final class DilationKernel {
         int workers = Bands.workers(pool, (long) rows * cols, MIN_PARALLEL_CELLS);
         int band = workers == 1 ? rows : Math.max(1, (rows + BANDS_PER_WORKER * workers - 1)
                 / (BANDS_PER_WORKER * workers));
-        dilate(codes, rows, cols, unknownIsObstacle, halfWidths, out, pool, band);
+        dilate(codes, rows, cols, unknownIsObstacle, halfWidths, out, workers == 1 ? null : pool, workers, band);
     }
 
     /**
-     * The kernel with a given band height (for tests: small bands on small grids). Two passes of bands: packing
-     * and the horizontal dilations of the band's rows, then the vertical OR and unpacking of its rows (which reads
-     * the horizontally dilated rows of the neighbouring bands).
+     * The kernel with a given band height (for tests: small bands on small grids). Two {@link StagedBands} stages
+     * of bands: packing and the horizontal dilations of the band's rows, then the vertical OR and unpacking of its
+     * rows (which reads the horizontally dilated rows of the neighbouring bands).
+     *
+     * @param workers the most pool workers to take
      */
     static void dilate(byte[] codes, int rows, int cols, boolean unknownIsObstacle, int[] halfWidths, byte[] out,
-            ForkJoinPool pool, int band) {
+            ForkJoinPool pool, int workers, int band) {
         int words = SeedBits.words(cols);
         long lastMask = (cols & 63) == 0 ? -1L : (1L << (cols & 63)) - 1;
         long[] packed = new long[rows * words];
+        int bands = (rows + band - 1) / band;
+        int tasks = Math.min(workers, bands);
         if (halfWidths.length == 0) {
             // an empty disc (radius 0, open rule): only the obstacle cells themselves collide
-            Bands.run(pool, rows, band, (r0, r1) -> {
-                SeedBits.pack(codes, cols, false, true, unknownIsObstacle, packed, r0, r1);
+            StagedBands.run(pool, tasks, () -> { }, 0, new StagedBands.Stage(bands, () -> {
                 long[] row = new long[words];
-                for (int r = r0; r < r1; r++) {
-                    System.arraycopy(packed, r * words, row, 0, words);
-                    unpackRow(row, codes, r * cols, cols, out);
-                }
-            });
+                return b -> {
+                    int r0 = b * band;
+                    int r1 = Math.min(rows, r0 + band);
+                    SeedBits.pack(codes, cols, false, true, unknownIsObstacle, packed, r0, r1);
+                    for (int r = r0; r < r1; r++) {
+                        System.arraycopy(packed, r * words, row, 0, words);
+                        unpackRow(row, codes, r * cols, cols, out);
+                    }
+                };
+            }));
             return;
         }
         int radius = halfWidths.length - 1;
@@ -173,41 +186,50 @@ public final class DilationKernel {
         for (int dy = 0; dy <= radius; dy++) {
             slotOf[dy] = java.util.Arrays.binarySearch(distinct, halfWidths[dy]);
         }
-        Bands.run(pool, rows, band, (r0, r1) -> {
-            SeedBits.pack(codes, cols, false, true, unknownIsObstacle, packed, r0, r1);
+        StagedBands.Stage horizontal = new StagedBands.Stage(bands, () -> {
             long[] scratch = new long[words];
-            for (int k = 0; k < distinct.length; k++) {
-                int grow = k == 0 ? Integer.MAX_VALUE : distinct[k] - distinct[k - 1];
-                boolean incremental = grow <= 2 * (32 - Integer.numberOfLeadingZeros(Math.max(distinct[k], 1)));
-                for (int r = r0; r < r1; r++) {
-                    int o = r * words;
-                    if (incremental) {
-                        System.arraycopy(dilated[k - 1], o, dilated[k], o, words);
-                        for (int step = 0; step < grow; step++) {
-                            spread(dilated[k], o, words, 1, lastMask, scratch);
+            return b -> {
+                int r0 = b * band;
+                int r1 = Math.min(rows, r0 + band);
+                SeedBits.pack(codes, cols, false, true, unknownIsObstacle, packed, r0, r1);
+                for (int k = 0; k < distinct.length; k++) {
+                    int grow = k == 0 ? Integer.MAX_VALUE : distinct[k] - distinct[k - 1];
+                    boolean incremental = grow <= 2 * (32 - Integer.numberOfLeadingZeros(Math.max(distinct[k], 1)));
+                    for (int r = r0; r < r1; r++) {
+                        int o = r * words;
+                        if (incremental) {
+                            System.arraycopy(dilated[k - 1], o, dilated[k], o, words);
+                            for (int step = 0; step < grow; step++) {
+                                spread(dilated[k], o, words, 1, lastMask, scratch);
+                            }
+                        } else {
+                            horizontal(packed, o, words, distinct[k], lastMask, dilated[k], scratch);
                         }
-                    } else {
-                        horizontal(packed, o, words, distinct[k], lastMask, dilated[k], scratch);
                     }
                 }
-            }
+            };
         });
-        Bands.run(pool, rows, band, (r0, r1) -> {
+        StagedBands.Stage vertical = new StagedBands.Stage(bands, () -> {
             long[] row = new long[words];
-            for (int r = r0; r < r1; r++) {
-                java.util.Arrays.fill(row, 0L);
-                int from = Math.max(0, r - radius);
-                int to = Math.min(rows - 1, r + radius);
-                for (int rr = from; rr <= to; rr++) {
-                    long[] src = dilated[slotOf[Math.abs(rr - r)]];
-                    int o = rr * words;
-                    for (int i = 0; i < words; i++) {
-                        row[i] |= src[o + i];
+            return b -> {
+                int r0 = b * band;
+                int r1 = Math.min(rows, r0 + band);
+                for (int r = r0; r < r1; r++) {
+                    java.util.Arrays.fill(row, 0L);
+                    int from = Math.max(0, r - radius);
+                    int to = Math.min(rows - 1, r + radius);
+                    for (int rr = from; rr <= to; rr++) {
+                        long[] src = dilated[slotOf[Math.abs(rr - r)]];
+                        int o = rr * words;
+                        for (int i = 0; i < words; i++) {
+                            row[i] |= src[o + i];
+                        }
                     }
+                    unpackRow(row, codes, r * cols, cols, out);
                 }
-                unpackRow(row, codes, r * cols, cols, out);
-            }
+            };
         });
+        StagedBands.run(pool, tasks, () -> { }, 0, horizontal, vertical);
     }
 
     /**

@@ -465,9 +465,10 @@ public final class DistanceKernels {
      * pass; the top-down and bottom-up sweeps this replaced wrote and read it as an intermediate (at 4096^2 they
      * took 40 % of the transform, bound by memory). With the fill below, the sequential EDT of the office maps went
      * from 7.2 to 3.7-4.7 ms at 1024^2 and from 100-106 to 56-61 ms at 4096^2 (stand-alone medians of 60 and 20,
-     * old and new jars in alternation). With a pool, bands of rows find their events in parallel;
-     * per column the last seed above each band and the first seed below it come from the bands' first and last
-     * seed rows, so every cell gets the same integer as sequentially.
+     * old and new jars in alternation). With a pool, three {@link StagedBands} stages: bands of rows find their
+     * events, one task joins the bands (per column the last seed above each band and the first seed below it, from
+     * the bands' first and last seed rows), and bands of rows run the row pass; every cell gets the same integer as
+     * sequentially.
      *
      * @param seeds     the seed sets, each 256 flags indexed by unsigned code; the worker gets each set's distances
      * @param meanwhile run on the calling thread while the pool finds the seed runs (before them when sequential)
@@ -480,82 +481,52 @@ public final class DistanceKernels {
         // a band's events take at most 1.5 ints per cell: bands of at most 2^29 cells keep them (and the doubling
         // of their array) within an int array
         int bands = (int) Math.min(rows, Math.max(wanted, ((long) rows * cols + MAX_BAND_CELLS - 1) / MAX_BAND_CELLS));
-        RunsThenRows stages = new RunsThenRows(codes, rows, cols, seeds, none, bands, pass);
-        if (pool == null) {
-            meanwhile.run();
-            stages.released = true;
-            stages.work();
-            return stages.unseeded;
-        }
-        int workers = Math.min(pool.getParallelism(), bands);
-        java.util.List<java.util.concurrent.ForkJoinTask<?>> tasks = new java.util.ArrayList<>();
-        for (int i = 0; i < workers; i++) {
-            tasks.add(java.util.concurrent.ForkJoinTask.adapt(stages::work));
-        }
-        java.util.concurrent.ForkJoinTask<?> all = pool.submit(() -> java.util.concurrent.ForkJoinTask.invokeAll(tasks));
-        try {
-            meanwhile.run();
-        } catch (RuntimeException | Error e) {
-            stages.failed = true;
-            throw e;
-        } finally {
-            stages.released = true;
-            all.join();
-        }
-        return stages.unseeded;
+        BandSeeds found = new BandSeeds(codes, rows, cols, seeds, none, bands);
+        StagedBands.run(pool, pool == null ? 1 : Math.min(pool.getParallelism(), bands), meanwhile, 2,
+                new StagedBands.Stage(bands, () -> found::find),
+                new StagedBands.Stage(1, () -> b -> found.join()),
+                new StagedBands.Stage(bands, () -> {
+                    if (found.unseeded >= 0) {
+                        return b -> { };
+                    }
+                    RowWorker worker = pass.worker();
+                    return b -> verticalRows(found.runs[b], cols, none, found.above[b], found.below[b], worker);
+                }));
+        return found.unseeded;
     }
 
-    /** Bands of rows per pool worker in {@link #columnsThenRows}, claimed one at a time. */
+    /** Bands of rows per pool worker in {@link #columnsThenRows}. */
     private static final int BANDS_PER_WORKER = 4;
     /** Envelope intervals at least this long are filled by a loop that C2 vectorises, shorter ones 8 cells a step. */
     private static final int FILL_LOOP = 64;
 
     /**
-     * The two stages of {@link #columnsThenRows} on bands of rows, shared by the tasks that run them: every task
-     * claims bands to find the seed runs of, the one that finishes the last band joins the bands (the seeds above
-     * and below each band), and then every task claims bands to run the row pass on, once the output exists.
-     * DESIGN NOTE: one task per worker that claims bands, and waits between the stages yielding the processor,
-     * instead of a fork-join per stage: on the 2-core VM a parked thread often took 0.1-2 ms to start again (the
-     * second of two unparked threads: median 80-90 us, 90th percentile 1.3-1.6 ms), and that happened once per
-     * stage. A task that starts late finds fewer bands left; one task alone does them all, so no stage waits for a
-     * task that has not started (nor deadlocks when the caller's join is the only thread that runs them). With a
-     * pool of 2: 3.72-3.75 against 4.23-4.33 ms at 1024^2, no change at 4096^2 (41-43 ms; office maps, the jars in
-     * one JVM, calls interleaved, medians of 300 and 30).
+     * The seed runs of the bands of rows of {@link #columnsThenRows}, found band by band, then joined: per band,
+     * set and column the last seed above the band and the first below it.
      */
-    private static final class RunsThenRows {
+    private static final class BandSeeds {
         final byte[] codes;
         final int rows;
         final int cols;
         final boolean[][] seeds;
         final int none;
         final int bands;
-        final RowPass pass;
         final int[] tops;
         final SeedRuns[][] runs;
         // above[b][k][c]: the last seed row of set k above band b (-none if none); below[b][k][c]: the first seed
         // row under it (rows + none if none, so that S - r > none)
         final int[][][] above;
         final int[][][] below;
-        final java.util.concurrent.atomic.AtomicInteger nextRuns = new java.util.concurrent.atomic.AtomicInteger();
-        final java.util.concurrent.atomic.AtomicInteger runsDone = new java.util.concurrent.atomic.AtomicInteger();
-        final java.util.concurrent.atomic.AtomicInteger nextRows = new java.util.concurrent.atomic.AtomicInteger();
-        /** Set once the bands are joined ({@code above}, {@code below}, {@code unseeded} written before). */
-        volatile boolean joined;
-        /** Set once the caller's {@code meanwhile} has run (the row pass may write the output). */
-        volatile boolean released;
-        /** Set when a task or the caller failed: the others stop waiting. */
-        volatile boolean failed;
-        /** -1, or the first seed set without any seed (written before {@code joined} opens). */
+        /** -1, or the first seed set without any seed (known once joined). */
         int unseeded = -1;
 
-        RunsThenRows(byte[] codes, int rows, int cols, boolean[][] seeds, int none, int bands, RowPass pass) {
+        BandSeeds(byte[] codes, int rows, int cols, boolean[][] seeds, int none, int bands) {
             this.codes = codes;
             this.rows = rows;
             this.cols = cols;
             this.seeds = seeds;
             this.none = none;
             this.bands = bands;
-            this.pass = pass;
             tops = new int[bands + 1];
             for (int b = 0; b <= bands; b++) {
                 tops[b] = (int) ((long) rows * b / bands);
@@ -565,37 +536,13 @@ public final class DistanceKernels {
             below = new int[bands][][];
         }
 
-        void work() {
-            try {
-                for (int b; (b = nextRuns.getAndIncrement()) < bands;) {
-                    for (int k = 0; k < seeds.length; k++) {
-                        runs[b][k] = new SeedRuns(codes, cols, seeds[k], tops[b], tops[b + 1]);
-                    }
-                    if (runsDone.incrementAndGet() == bands) {
-                        joinBands();
-                        joined = true;
-                    }
-                }
-                while (!(joined && released) && !failed) {
-                    Thread.yield();
-                }
-                if (unseeded >= 0 || failed) {
-                    return;
-                }
-                RowWorker worker = null;
-                for (int b; (b = nextRows.getAndIncrement()) < bands;) {
-                    if (worker == null) {
-                        worker = pass.worker();
-                    }
-                    verticalRows(runs[b], cols, none, above[b], below[b], worker);
-                }
-            } catch (RuntimeException | Error e) {
-                failed = true;
-                throw e;
+        void find(int b) {
+            for (int k = 0; k < seeds.length; k++) {
+                runs[b][k] = new SeedRuns(codes, cols, seeds[k], tops[b], tops[b + 1]);
             }
         }
 
-        private void joinBands() {
+        void join() {
             int sets = seeds.length;
             for (int b = 0; b < bands; b++) {
                 above[b] = new int[sets][cols];

@@ -131,7 +131,8 @@ class DiscInflationTest {
         try {
             io.envrep.core.distance.Parallelism where = io.envrep.core.distance.Parallelism.of(pool);
             Random random = new Random(20261216L);
-            // the last is over 2^20 cells: the kernel takes two workers for it, one for the others
+            // 513 x 1029 and 1025 x 1030 are over 2^19 cells: the kernel takes two and three workers for them, one
+            // for the others
             int[][] shapes = {{1, 70000}, {70000, 1}, {700, 300}, {300, 700}, {513, 1029}, {1025, 1030}};
             for (int[] shape : shapes) {
                 for (double density : new double[] {0.0, 0.002, 0.05, 1.0}) {

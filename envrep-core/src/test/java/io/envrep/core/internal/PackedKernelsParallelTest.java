@@ -43,7 +43,7 @@ class PackedKernelsParallelTest {
                             DilationKernel.dilate(codes, shape[0], shape[1], unknown, w, expected);
                             for (int band : new int[] {1, 2, 3, 7, 50}) {
                                 byte[] actual = new byte[codes.length];
-                                DilationKernel.dilate(codes, shape[0], shape[1], unknown, w, actual, pool, band);
+                                DilationKernel.dilate(codes, shape[0], shape[1], unknown, w, actual, pool, 4, band);
                                 assertArrayEquals(expected, actual, shape[0] + " x " + shape[1] + " density "
                                         + density + " t " + t + " closed " + closed + " band " + band);
                             }
