@@ -341,7 +341,7 @@ public final class DistanceKernels {
     /** Most cells per band of {@link #columnsThenRows}. */
     private static final long MAX_BAND_CELLS = 1L << 29;
 
-    /** The row pass of {@link #columnsThenRows}: makes one worker, with its own scratch, per band of rows. */
+    /** The row pass of {@link #columnsThenRows}: makes one worker, with its own scratch, per task that runs rows. */
     @FunctionalInterface
     private interface RowPass {
         /** A worker. */
@@ -786,22 +786,8 @@ public final class DistanceKernels {
                 continue;
             }
             for (int u = start[j]; u < to; u += 8) {
-                nearest[u] = s;
-                nearest[u + 1] = s;
-                nearest[u + 2] = s;
-                nearest[u + 3] = s;
-                nearest[u + 4] = s;
-                nearest[u + 5] = s;
-                nearest[u + 6] = s;
-                nearest[u + 7] = s;
-                height[u] = h;
-                height[u + 1] = h;
-                height[u + 2] = h;
-                height[u + 3] = h;
-                height[u + 4] = h;
-                height[u + 5] = h;
-                height[u + 6] = h;
-                height[u + 7] = h;
+                fill8(nearest, u, s);
+                fill8(height, u, h);
             }
         }
         // min(g(u)^2, e) where g(u) < none, else e (a column without seed has no own term): below none, g(u)^2 <=
@@ -814,6 +800,18 @@ public final class DistanceKernels {
             int d = own * own - e;
             row[u] = e + (d & (d >> 31) & ((own - none) >> 31));
         }
+    }
+
+    /** {@code a[u .. u + 7] = v}, as eight stores (a loop this short would not be vectorised). */
+    private static void fill8(int[] a, int u, int v) {
+        a[u] = v;
+        a[u + 1] = v;
+        a[u + 2] = v;
+        a[u + 3] = v;
+        a[u + 4] = v;
+        a[u + 5] = v;
+        a[u + 6] = v;
+        a[u + 7] = v;
     }
 
     /** The row pass of one or two adjacent rows ({@code lower == upper} for one). */

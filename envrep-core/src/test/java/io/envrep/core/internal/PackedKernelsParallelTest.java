@@ -4,8 +4,6 @@ import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 
 import java.util.Random;
 import java.util.concurrent.ForkJoinPool;
-import org.junit.jupiter.api.AfterAll;
-import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 
 /**
@@ -16,17 +14,8 @@ import org.junit.jupiter.api.Test;
  */
 class PackedKernelsParallelTest {
 
-    private static ForkJoinPool pool;
-
-    @BeforeAll
-    static void startPool() {
-        pool = new ForkJoinPool(4);
-    }
-
-    @AfterAll
-    static void stopPool() {
-        pool.shutdown();
-    }
+    /** Its workers are daemon threads, which end with the JVM. */
+    private static final ForkJoinPool pool = new ForkJoinPool(4);
 
     @Test
     void bandedDilation_smallBandsOnSeededGrids_isIdenticalToSequential() {
