@@ -461,16 +461,22 @@ public final class LogOddsGrid {
         int farCells = 0;
         if (j <= q) {
             // the rest is outside the window: run j from where it leaves the window (or its start), runs after it
-            // whole
+            // whole, the last without its end cell if that is a hit
             int from = j <= lastNear ? Math.max(breaks[j], majorLast + 1) : breaks[j];
-            for (; j <= q; j++) {
-                int hi = breaks[j + 1] - gap - (farHit && j == q ? 1 : 0);
-                int count = hi - from + 1;
+            int line = start + j * minorStride;
+            for (; j < q; j++, line += minorStride) {
+                int next = breaks[j + 1];
+                int count = next - gap - from + 1;
                 if (count > 0) {
-                    missRun(start + j * minorStride + from * majorStride, count, majorStride);
+                    missRun(line + from * majorStride, count, majorStride);
                     farCells += count;
                 }
-                from = breaks[j + 1];
+                from = next;
+            }
+            int count = breaks[q + 1] - gap - (farHit ? 1 : 0) - from + 1;
+            if (count > 0) {
+                missRun(line + from * majorStride, count, majorStride);
+                farCells += count;
             }
         }
         return farCells;
@@ -484,32 +490,44 @@ public final class LogOddsGrid {
      * against 96.1-97.2 ms Bresenham, the jars in alternation, medians of 40; interleaved in one JVM, one loop
      * that tests the direction per run gained a third of that). Testing first whether the run leaves the window
      * (no minimum, no emptiness test): 71.9-73.0 against 76.3-78.3 ms exact, 71.8-72.8 against 74.2-75.1 ms
-     * Bresenham.
+     * Bresenham. Then the run's start carried from the previous run, the partial run handled where it is found,
+     * and, in {@code runs} and {@code applyWindow}, the far runs' addresses kept incrementally with the end cell's
+     * test out of the loop and the bit loop counted: three rounds of 30 logs interleaved in one JVM (2026-12-14),
+     * exact 82.3, 66.6, 54.1, 66.3, 65.0, 65.8, 67.3 against 83.7, 69.1, 55.4, 68.7, 67.8, 68.2, 70.2 ms a log
+     * (the machine's speed changed between rounds), Bresenham 63.3, 63.5, 62.1 against 65.9, 65.9, 66.0 ms. At
+     * 6.5 ns a run (the near runs alone, timed by capping them per beam) this loop is still the largest single
+     * cost; C2 keeps several of its values in memory or in vector registers even when it is compiled alone.
      */
     private static int nearRuns(int[] breaks, int lastNear, int gap, int majorStart, int majorLast, long[] bits,
             int lineAt, int lineStep, boolean up) {
         // (every run has a cell: breaks[j] <= breaks[j + 1] - gap)
         int j = 0;
-        for (int line = lineAt; j <= lastNear; j++, line += lineStep) {
-            int lo = breaks[j];
-            int hi = breaks[j + 1] - gap;
-            boolean last = hi > majorLast;
-            if (last) {
-                if (lo > majorLast) {
-                    break;
+        int lo = 0;
+        int line = lineAt;
+        for (; j <= lastNear; j++) {
+            int next = breaks[j + 1];
+            int hi = next - gap;
+            if (hi > majorLast) {
+                // run j leaves the window: its part inside, if any
+                if (lo <= majorLast) {
+                    setRun(bits, line, majorStart, lo, majorLast, up);
                 }
-                hi = majorLast;
-            }
-            if (up) {
-                setBits(bits, line, majorStart + lo, majorStart + hi);
-            } else {
-                setBits(bits, line, majorStart - hi, majorStart - lo);
-            }
-            if (last) {
                 break;
             }
+            setRun(bits, line, majorStart, lo, hi, up);
+            lo = next;
+            line += lineStep;
         }
         return j;
+    }
+
+    /** Sets the bits of major offsets {@code [lo, hi]} from {@code majorStart}, growing or not, in one line. */
+    private static void setRun(long[] bits, int line, int majorStart, int lo, int hi, boolean up) {
+        if (up) {
+            setBits(bits, line, majorStart + lo, majorStart + hi);
+        } else {
+            setBits(bits, line, majorStart - hi, majorStart - lo);
+        }
     }
 
     /**
@@ -562,8 +580,9 @@ public final class LogOddsGrid {
     private static void setBits(long[] bits, int at, int from, int to) {
         int w0 = at + (from >>> 6);
         int w1 = at + (to >>> 6);
+        // (shift counts are taken mod 64: ~to is 63 - to mod 64)
         long first = -1L << from;
-        long last = -1L >>> (63 - (to & 63));
+        long last = -1L >>> ~to;
         if (w0 == w1) {
             bits[w0] |= first & last;
             return;
@@ -654,13 +673,14 @@ public final class LogOddsGrid {
                     continue;
                 }
                 misses[k] = 0;
-                updates += Long.bitCount(m);
+                int count = Long.bitCount(m);
+                updates += count;
                 int at = base + (w << 6);
                 if (m == -1L) {
                     // a word of misses (most words near the sensor): one loop over 64 consecutive values
                     missRun(at, 64, 1);
                 } else {
-                    for (; m != 0; m &= m - 1) {
+                    for (int b = 0; b < count; b++, m &= m - 1) {
                         int c = at + Long.numberOfTrailingZeros(m);
                         float l = lo[c] + miss;
                         lo[c] = l < lower ? lower : l;
