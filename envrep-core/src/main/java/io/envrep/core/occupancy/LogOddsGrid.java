@@ -382,7 +382,8 @@ public final class LogOddsGrid {
             boolean inside = endInside && startRow >= 0 && startCol >= 0 && startRow < rows && startCol < cols;
             int remX = Math.abs(endCol - startCol);
             int remY = Math.abs(endRow - startRow);
-            int q = !inside ? -1 : bresenham ? Math.min(remX, remY) : RayCells.exactBreaks(sx, sy, ex[i], ey[i], buf);
+            int q = !inside ? -1 : bresenham ? Math.min(remX, remY)
+                    : RayCells.exactBreaks(sx, sy, startCol, startRow, ex[i], ey[i], endCol, endRow, buf);
             if (q >= 0) {
                 boolean xMajor = remX >= remY;
                 if (bresenham) {

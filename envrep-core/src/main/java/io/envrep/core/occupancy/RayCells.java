@@ -94,10 +94,29 @@ final class RayCells {
      * @return q, the number of minor steps, or -1 if the ray needs {@link #exactSequential}
      */
     static int exactBreaks(double x0, double y0, double x1, double y1, int[] breaks) {
-        int cx = (int) Math.floor(x0);
-        int cy = (int) Math.floor(y0);
-        int remX = Math.abs((int) Math.floor(x1) - cx);
-        int remY = Math.abs((int) Math.floor(y1) - cy);
+        return exactBreaks(x0, y0, (int) Math.floor(x0), (int) Math.floor(y0), x1, y1, (int) Math.floor(x1),
+                (int) Math.floor(y1), breaks);
+    }
+
+    /**
+     * {@link #exactBreaks(double, double, double, double, int[])} with the start and end cells given (the floors of
+     * the coordinates), as a scan's beams share their start.
+     *
+     * @param x0     start, columns
+     * @param y0     start, rows
+     * @param cx     {@code floor(x0)}
+     * @param cy     {@code floor(y0)}
+     * @param x1     end, columns
+     * @param y1     end, rows
+     * @param ex     {@code floor(x1)}
+     * @param ey     {@code floor(y1)}
+     * @param breaks receives the q + 2 run bounds; at least {@link #capacity} long
+     * @return q, the number of minor steps, or -1 if the ray needs {@link #exactSequential}
+     */
+    static int exactBreaks(double x0, double y0, int cx, int cy, double x1, double y1, int ex, int ey,
+            int[] breaks) {
+        int remX = Math.abs(ex - cx);
+        int remY = Math.abs(ey - cy);
         boolean xMajor = remX >= remY;
         int m = xMajor ? remX : remY;
         int q = xMajor ? remY : remX;
