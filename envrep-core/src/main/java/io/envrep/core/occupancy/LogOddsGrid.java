@@ -25,6 +25,9 @@ public final class LogOddsGrid {
 
     /** Fewer bits than this in a 64 x 64 block of the column-major window are folded one by one, not transposed. */
     private static final int SPARSE_BLOCK = 96;
+    /** The octant bit of a beam whose major axis is x. */
+    private static final int X_MAJOR = 4;
+    private static final int OCTANT_FIELDS = 8;
 
     /** Grid coordinates (cells) up to which the near window's bound holds; beyond, the window is every cell. */
     static final double MAX_EXTENT = 0x1p30;
@@ -80,6 +83,15 @@ public final class LogOddsGrid {
     // the misses made outside the window in the current scan, the hits
     private int far;
     private int hits;
+    /** The scan's start cell, {@code row * cols + col}. */
+    private int startIndex;
+    /**
+     * Per octant of a beam (bit {@link #X_MAJOR}: x is the major axis; bit 1: the column grows; bit 0: the row
+     * grows), the constants of {@link #runs} in the scan's window: the start's major offset in it, the last major
+     * offset and minor line inside it from the start, the start's line (words) and the step between lines, the
+     * major and minor strides in the grid, and the major step's sign.
+     */
+    private final int[] octants = new int[8 * OCTANT_FIELDS];
 
     private LogOddsGrid(GridGeometry geometry, SensorModel model, boolean growable) {
         this.model = Objects.requireNonNull(model, "model");
@@ -356,6 +368,7 @@ public final class LogOddsGrid {
             touched = new int[n];
             touchedBits = new long[n];
         }
+        octants(startCol, startRow);
         far = 0;
         hits = 0;
         for (int i = 0; i < n; i++) {
@@ -389,8 +402,8 @@ public final class LogOddsGrid {
                 if (bresenham) {
                     RayCells.bresenhamBreaks(xMajor ? remX : remY, q, buf);
                 }
-                far += runs(buf, q, bresenham ? 1 : 0, farHit, xMajor, startCol, startRow,
-                        endCol >= startCol ? 1 : -1, endRow >= startRow ? 1 : -1);
+                far += runs(buf, q, bresenham ? 1 : 0, farHit, (xMajor ? X_MAJOR : 0) | (endCol >= startCol ? 2 : 0)
+                        | (endRow >= startRow ? 1 : 0));
             } else {
                 int count = bresenham ? RayCells.bresenham(startCol, startRow, endCol, endRow, rows, cols, buf)
                         : RayCells.exactSequential(sx, sy, ex[i], ey[i], rows, cols, buf);
@@ -429,6 +442,31 @@ public final class LogOddsGrid {
         directionsIncrement = increment;
     }
 
+    /** Fills {@link #octants} and {@link #startIndex} for a scan from this start cell and the current window. */
+    private void octants(int startCol, int startRow) {
+        int cols = geometry.cols();
+        startIndex = startRow * cols + startCol;
+        for (int octant = 0; octant < 8; octant++) {
+            boolean xMajor = (octant & X_MAJOR) != 0;
+            int stepX = (octant & 2) != 0 ? 1 : -1;
+            int stepY = (octant & 1) != 0 ? 1 : -1;
+            int lineWords = xMajor ? wpr : wpc;
+            int majorStart = xMajor ? startCol - wc0 : startRow - wr0;
+            int minorStart = xMajor ? startRow - wr0 : startCol - wc0;
+            int stepMajor = xMajor ? stepX : stepY;
+            int stepMinor = xMajor ? stepY : stepX;
+            int o = octant * OCTANT_FIELDS;
+            octants[o] = majorStart;
+            octants[o + 1] = stepMajor > 0 ? (xMajor ? wc1 - wc0 : wr1 - wr0) - majorStart : majorStart;
+            octants[o + 2] = minorStart * lineWords;
+            octants[o + 3] = stepMinor * lineWords;
+            octants[o + 4] = stepMinor > 0 ? (xMajor ? wr1 - wr0 : wc1 - wc0) - minorStart : minorStart;
+            octants[o + 5] = xMajor ? stepX : stepY * cols;
+            octants[o + 6] = xMajor ? stepY * cols : stepX;
+            octants[o + 7] = stepMajor;
+        }
+    }
+
     /**
      * The misses of one beam given as runs ({@link RayCells#exactBreaks}): bits in the window for the cells inside
      * it, updates for the others. The cells are monotone in both axes, so the cells inside form a prefix of the
@@ -439,26 +477,20 @@ public final class LogOddsGrid {
      * @param farHit whether the end cell (the last of the last run) is a hit outside the window, to be left out
      * @return the misses applied outside the window
      */
-    private int runs(int[] breaks, int q, int gap, boolean farHit, boolean xMajor, int startCol, int startRow,
-            int stepX, int stepY) {
-        int cols = geometry.cols();
-        long[] bits = xMajor ? missBits : columnBits;
-        int lineWords = xMajor ? wpr : wpc;
-        int majorStart = xMajor ? startCol - wc0 : startRow - wr0;
-        int minorStart = xMajor ? startRow - wr0 : startCol - wc0;
-        int stepMajor = xMajor ? stepX : stepY;
-        int stepMinor = xMajor ? stepY : stepX;
-        // the last major offset and minor line inside the window
-        int majorLast = stepMajor > 0 ? (xMajor ? wc1 - wc0 : wr1 - wr0) - majorStart : majorStart;
-        int minorLast = stepMinor > 0 ? (xMajor ? wr1 - wr0 : wc1 - wc0) - minorStart : minorStart;
-        int majorStride = xMajor ? stepX : stepY * cols;
-        int minorStride = xMajor ? stepY * cols : stepX;
-        int start = startRow * cols + startCol;
-        int lastNear = Math.min(q, minorLast);
-        int lineAt = minorStart * lineWords;
-        int lineStep = stepMinor * lineWords;
-        int j = stepMajor > 0 ? nearRuns(breaks, lastNear, gap, majorStart, majorLast, bits, lineAt, lineStep, true)
+    private int runs(int[] breaks, int q, int gap, boolean farHit, int octant) {
+        int[] c = octants;
+        int o = octant * OCTANT_FIELDS;
+        int majorStart = c[o];
+        int majorLast = c[o + 1];
+        int lineAt = c[o + 2];
+        int lineStep = c[o + 3];
+        int lastNear = Math.min(q, c[o + 4]);
+        int majorStride = c[o + 5];
+        int minorStride = c[o + 6];
+        long[] bits = (octant & X_MAJOR) != 0 ? missBits : columnBits;
+        int j = c[o + 7] > 0 ? nearRuns(breaks, lastNear, gap, majorStart, majorLast, bits, lineAt, lineStep, true)
                 : nearRuns(breaks, lastNear, gap, majorStart, majorLast, bits, lineAt, lineStep, false);
+        int start = startIndex;
         int farCells = 0;
         if (j <= q) {
             // the rest is outside the window: run j from where it leaves the window (or its start), runs after it
