@@ -369,6 +369,12 @@ public final class LogOddsGrid {
             touchedBits = new long[n];
         }
         octants(startCol, startRow);
+        // every beam's cells fit (RayCells.capacity: its end cells lie in the box)
+        int need = (int) Math.min((c1 - c0) + (r1 - r0) + 2, (long) rows + cols + 1);
+        if (cells.length < need) {
+            cells = new int[Math.max(need, Math.min(2 * cells.length, rows + cols + 1))];
+        }
+        int[] buf = cells;
         far = 0;
         hits = 0;
         for (int i = 0; i < n; i++) {
@@ -387,11 +393,6 @@ public final class LogOddsGrid {
                 touched[hits] = endRow * cols + endCol;
                 touchedBits[hits++] = farHit ? -1 : ((long) (endRow - wr0) * wpr << 6) + endCol - wc0;
             }
-            int need = RayCells.capacity(startCol, startRow, endCol, endRow, rows, cols);
-            if (cells.length < need) {
-                cells = new int[Math.max(need, cells.length * 2)];
-            }
-            int[] buf = cells;
             boolean inside = endInside && startRow >= 0 && startCol >= 0 && startRow < rows && startCol < cols;
             int remX = Math.abs(endCol - startCol);
             int remY = Math.abs(endRow - startRow);
