@@ -84,7 +84,11 @@ final class RayCells {
      * against {@code Math.floor}, a clamp of t to {@code [-0.5, m + 0.5]} and two comparisons; the results are the same
      * but for rays refused where t is within the tolerance of -1 (start on a corner), which go cell by cell. Then the
      * floor by rounding against {@code 1.5 * 2^52}, with no conversion between double and long: 15.8-16.4 against
-     * 18.9-19.0 ms (21.6-22.2 against 24.7-24.9 in a noisier run), the same runs.
+     * 18.9-19.0 ms (21.6-22.2 against 24.7-24.9 in a noisier run), the same runs. Then the two floors compared as one
+     * unsigned test of the fraction of {@code t - tolerance}, and the clamp to m taken out of the loop (the breaks
+     * grow, so only a suffix can exceed m): the whole exact insertion 47.8-66.0 against 51.1-69.8 ms a log in six
+     * rounds of 30 logs interleaved in one JVM (the machine's speed changed between rounds; every round faster),
+     * the same updates; the slow RunKernelStressTest passes.
      *
      * @param x0     start, columns
      * @param y0     start, rows
@@ -146,15 +150,20 @@ final class RayCells {
         long t = (long) ((u * weight * inverse - start) * 0x1p32);
         long step = (long) (weight * inverse * 0x1p32);
         long tolerance = 2L * q + 16 + (((long) m + q + 8) >> 12);
+        // floor(t) unless t is within the tolerance of an integer (refused): t - tolerance and t + tolerance have
+        // one floor iff the fraction of t - tolerance is below 2^32 - 2 tolerance (> 0: tolerance < 2^31 as
+        // m <= 2^29); t_j >= -1 (the crossing distance u is >= 0 and start <= 1), so an accepted floor is >= -1
+        int span = (int) ((1L << 32) - 2 * tolerance);
+        t -= tolerance;
         for (int j = 0; j < q; j++, t += step) {
-            // floor(t) unless t is within the tolerance of an integer (then the floors differ: refused); t_j >= -1
-            // (the crossing distance u is >= 0 and start <= 1), so an accepted floor is >= -1
-            long below = (t - tolerance) >> 32;
-            if (below != (t + tolerance) >> 32) {
+            if (Integer.compareUnsigned((int) t, span) >= 0) {
                 return -1;
             }
-            long above = below + 1;
-            breaks[j + 1] = above < m ? (int) above : m;
+            breaks[j + 1] = (int) (t >> 32) + 1;
+        }
+        // the breaks grow with j: those beyond m, a suffix, are m
+        for (int j = q; j > 0 && breaks[j] > m; j--) {
+            breaks[j] = m;
         }
         return q;
     }
