@@ -526,11 +526,13 @@ public final class LogOddsGrid {
      * (no minimum, no emptiness test): 71.9-73.0 against 76.3-78.3 ms exact, 71.8-72.8 against 74.2-75.1 ms
      * Bresenham. Then the run's start carried from the previous run, the partial run handled where it is found,
      * and, in {@code runs} and {@code applyWindow}, the far runs' addresses kept incrementally with the end cell's
-     * test out of the loop and the bit loop counted: three rounds of 30 logs interleaved in one JVM (2026-12-14),
-     * exact 82.3, 66.6, 54.1, 66.3, 65.0, 65.8, 67.3 against 83.7, 69.1, 55.4, 68.7, 67.8, 68.2, 70.2 ms a log
-     * (the machine's speed changed between rounds), Bresenham 63.3, 63.5, 62.1 against 65.9, 65.9, 66.0 ms. At
-     * 6.5 ns a run (the near runs alone, timed by capping them per beam) this loop is still the largest single
-     * cost; C2 keeps several of its values in memory or in vector registers even when it is compiled alone.
+     * test out of the loop and the bit loop counted: rounds of 30 logs interleaved in one JVM (2026-12-14), exact
+     * 82.3, 66.6, 54.1, 66.3, 65.0, 65.8, 67.3 against 83.7, 69.1, 55.4, 68.7, 67.8, 68.2, 70.2 ms a log (the
+     * machine's speed changed between rounds), Bresenham 63.3, 63.5, 62.1 against 65.9, 65.9, 66.0 ms. At 4.5-6.5
+     * ns a run (timed by capping the near runs per beam) this loop is still the largest single cost; C2 keeps
+     * several of its values in memory or in vector registers even when it is compiled alone. Keep it small: C2
+     * does not inline a callee whose own compiled code exceeds InlineSmallCode (2500 bytes); a build whose loop it
+     * compiled out of line (the direction no longer a constant) took 93 ms a log in one JVM, 80 in another.
      */
     private static int nearRuns(int[] breaks, int lastNear, int gap, int majorStart, int majorLast, long[] bits,
             int lineAt, int lineStep, boolean up) {

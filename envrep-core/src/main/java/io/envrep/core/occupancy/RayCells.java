@@ -86,9 +86,9 @@ final class RayCells {
      * floor by rounding against {@code 1.5 * 2^52}, with no conversion between double and long: 15.8-16.4 against
      * 18.9-19.0 ms (21.6-22.2 against 24.7-24.9 in a noisier run), the same runs. Then the two floors compared as one
      * unsigned test of the fraction of {@code t - tolerance}, and the clamp to m taken out of the loop (the breaks
-     * grow, so only a suffix can exceed m): the whole exact insertion 47.8-66.0 against 51.1-69.8 ms a log in six
-     * rounds of 30 logs interleaved in one JVM (the machine's speed changed between rounds; every round faster),
-     * the same updates; the slow RunKernelStressTest passes.
+     * grow, so only a suffix can exceed m): the whole exact insertion 47.8-67.7 against 51.1-69.8 ms a log in six
+     * rounds of 30 logs interleaved in one JVM (the machine's speed changed between rounds; five rounds faster, one
+     * equal), the same updates; the slow RunKernelStressTest passes.
      *
      * @param x0     start, columns
      * @param y0     start, rows
