@@ -85,8 +85,8 @@ final class RayCells {
      * but for rays refused where t is within the tolerance of -1 (start on a corner), which go cell by cell. Then the
      * floor by rounding against {@code 1.5 * 2^52}, with no conversion between double and long: 15.8-16.4 against
      * 18.9-19.0 ms (21.6-22.2 against 24.7-24.9 in a noisier run), the same runs. Then the two floors compared as one
-     * unsigned test of the fraction of {@code t - tolerance}, and the clamp to m taken out of the loop (the breaks
-     * grow, so only a suffix can exceed m): the whole exact insertion 47.8-67.7 against 51.1-69.8 ms a log in six
+     * unsigned test of the fraction of {@code t - tolerance}, and no clamp to m (an accepted break cannot exceed
+     * it, see the loop): the whole exact insertion 47.8-67.7 against 51.1-69.8 ms a log in six
      * rounds of 30 logs interleaved in one JVM (the machine's speed changed between rounds; five rounds faster, one
      * equal), the same updates; the slow RunKernelStressTest passes.
      *
@@ -159,11 +159,9 @@ final class RayCells {
             if (Integer.compareUnsigned((int) t, span) >= 0) {
                 return -1;
             }
+            // <= m: minor crossing j < q is not past the end, so exactly t_j <= W - start <= m (the end's major
+            // distance beyond the start cell), and t_j = m is an integer, refused; an accepted floor is the exact one
             breaks[j + 1] = (int) (t >> 32) + 1;
-        }
-        // the breaks grow with j: those beyond m, a suffix, are m
-        for (int j = q; j > 0 && breaks[j] > m; j--) {
-            breaks[j] = m;
         }
         return q;
     }
