@@ -64,6 +64,9 @@ public final class LogOddsGrid {
     private double[] beamX = new double[0];
     private double[] beamY = new double[0];
     private boolean[] returned = new boolean[0];
+    /** The beams' end cells, {@code (int) floor} of their grid coordinates (saturated). */
+    private int[] endCols = new int[0];
+    private int[] endRows = new int[0];
     // the beams' directions relative to the sensor, cos and sin of angleMin + i * increment, for the last scan shape
     private double[] beamCos = new double[0];
     private double[] beamSin = new double[0];
@@ -263,6 +266,8 @@ public final class LogOddsGrid {
             beamX = new double[n];
             beamY = new double[n];
             returned = new boolean[n];
+            endCols = new int[n];
+            endRows = new int[n];
         }
         double[] ex = beamX;
         double[] ey = beamY;
@@ -339,8 +344,12 @@ public final class LogOddsGrid {
         for (int i = 0; i < n; i++) {
             if (returned[i] || clearRange > 0) {
                 extent = Math.max(extent, Math.max(Math.abs(ex[i]), Math.abs(ey[i])));
-                long col = (long) Math.floor(ex[i]);
-                long row = (long) Math.floor(ey[i]);
+                // (saturated to ints: the window and the buffer below come out the same, as they are cut to the
+                // grid and to the beams' ints)
+                int col = (int) Math.floor(ex[i]);
+                int row = (int) Math.floor(ey[i]);
+                endCols[i] = col;
+                endRows[i] = row;
                 c0 = Math.min(c0, col);
                 c1 = Math.max(c1, col);
                 r0 = Math.min(r0, row);
@@ -382,8 +391,8 @@ public final class LogOddsGrid {
             if (!returns && clearRange == 0) {
                 continue;
             }
-            int endCol = (int) Math.floor(ex[i]);
-            int endRow = (int) Math.floor(ey[i]);
+            int endCol = endCols[i];
+            int endRow = endRows[i];
             boolean endInside = endRow >= 0 && endCol >= 0 && endRow < rows && endCol < cols;
             boolean hitEnd = returns && endInside;
             // the end cell's bit is set with the beam's misses; outside the window the beam is the only one in its
