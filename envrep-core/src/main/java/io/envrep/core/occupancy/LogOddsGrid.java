@@ -384,6 +384,7 @@ public final class LogOddsGrid {
             cells = new int[Math.max(need, Math.min(2 * cells.length, rows + cols + 1))];
         }
         int[] buf = cells;
+        boolean startInside = startRow >= 0 && startCol >= 0 && startRow < rows && startCol < cols;
         far = 0;
         hits = 0;
         for (int i = 0; i < n; i++) {
@@ -402,7 +403,7 @@ public final class LogOddsGrid {
                 touched[hits] = endRow * cols + endCol;
                 touchedBits[hits++] = farHit ? -1 : ((long) (endRow - wr0) * wpr << 6) + endCol - wc0;
             }
-            boolean inside = endInside && startRow >= 0 && startCol >= 0 && startRow < rows && startCol < cols;
+            boolean inside = endInside && startInside;
             int remX = Math.abs(endCol - startCol);
             int remY = Math.abs(endRow - startRow);
             int q = !inside ? -1 : bresenham ? Math.min(remX, remY)
