@@ -378,8 +378,8 @@ public final class LogOddsGrid {
             touchedBits = new long[n];
         }
         octants(startCol, startRow);
-        // every beam's cells fit (RayCells.capacity: its end cells lie in the box)
-        int need = (int) Math.min((c1 - c0) + (r1 - r0) + 2, (long) rows + cols + 1);
+        // every beam's cells fit: its start and end cells lie in the box (whose bounds are ints)
+        int need = RayCells.capacity((int) c0, (int) r0, (int) c1, (int) r1, rows, cols);
         if (cells.length < need) {
             cells = new int[Math.max(need, Math.min(2 * cells.length, rows + cols + 1))];
         }

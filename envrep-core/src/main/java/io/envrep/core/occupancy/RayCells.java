@@ -85,10 +85,10 @@ final class RayCells {
      * but for rays refused where t is within the tolerance of -1 (start on a corner), which go cell by cell. Then the
      * floor by rounding against {@code 1.5 * 2^52}, with no conversion between double and long: 15.8-16.4 against
      * 18.9-19.0 ms (21.6-22.2 against 24.7-24.9 in a noisier run), the same runs. Then the two floors compared as one
-     * unsigned test of the fraction of {@code t - tolerance}, and no clamp to m (an accepted break cannot exceed
-     * it, see the loop): the whole exact insertion 47.8-67.7 against 51.1-69.8 ms a log in six
-     * rounds of 30 logs interleaved in one JVM (the machine's speed changed between rounds; five rounds faster, one
-     * equal), the same updates; the slow RunKernelStressTest passes.
+     * unsigned test of the fraction of {@code t - tolerance}, and no clamp to m (an accepted break cannot exceed it,
+     * see the loop): the whole exact insertion 47.8-67.7 against 51.1-69.8 ms a log in six rounds of 30 logs
+     * interleaved in one JVM (the machine's speed changed between rounds; five rounds faster, one equal), the same
+     * updates; the slow RunKernelStressTest passes.
      *
      * @param x0     start, columns
      * @param y0     start, rows
