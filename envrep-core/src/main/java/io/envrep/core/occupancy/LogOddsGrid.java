@@ -29,9 +29,6 @@ public final class LogOddsGrid {
     private static final int X_MAJOR = 4;
     private static final int OCTANT_FIELDS = 8;
 
-    /** Grid coordinates (cells) up to which the near window's bound holds; beyond, the window is every cell. */
-    static final double MAX_EXTENT = 0x1p30;
-
     /**
      * What a cell never observed holds inside: -0.0, which adds like the log-odds 0 of p = 0.5, so an update needs
      * no test for it, and which no update makes ({@code x + d} is -0.0 only if x and d both are: the sensor model's
@@ -252,8 +249,9 @@ public final class LogOddsGrid {
      * @param clearRange how far a no-return beam clears, metres ({@code >= 0}; 0 clears nothing)
      * @param traversal  exact or Bresenham ray cells
      * @return the number of cell updates made: the distinct cells updated, each once (a hit or a miss)
-     * @throws IllegalArgumentException if clearRange is negative or not finite, or a beam ends at a point whose
-     *                                  coordinates are not finite
+     * @throws IllegalArgumentException if clearRange is negative or not finite, or the sensor or a beam's end lies
+     *                                  beyond {@link RayTracer#MAX_COORDINATE} cells of the grid's origin (nothing
+     *                                  is updated; a growing grid may have grown)
      */
     public int insert(LaserScan scan, double clearRange, RayTracer.Traversal traversal) {
         Objects.requireNonNull(scan, "scan");
@@ -307,6 +305,18 @@ public final class LogOddsGrid {
         double sin = yaw == 0.0 ? 0 : Math.sin(yaw);
         int rows = g.rows();
         int cols = g.cols();
+        double sx;
+        double sy;
+        {
+            double dx = p.x() - ox;
+            double dy = p.y() - oy;
+            sx = (yaw == 0.0 ? dx : cos * dx + sin * dy) / res;
+            sy = (yaw == 0.0 ? dy : -sin * dx + cos * dy) / res;
+        }
+        if (!(Math.abs(sx) <= RayTracer.MAX_COORDINATE) || !(Math.abs(sy) <= RayTracer.MAX_COORDINATE)) {
+            throw new IllegalArgumentException("the sensor at (" + sx + ", " + sy
+                    + ") cells is beyond the +-2^28 cells the traversals take");
+        }
         // the end points in grid units, as GridGeometry.worldToGrid and a division by the resolution
         for (int i = 0; i < n; i++) {
             double dx = ex[i] - ox;
@@ -318,34 +328,22 @@ public final class LogOddsGrid {
                 ex[i] = (cos * dx + sin * dy) / res;
                 ey[i] = (-sin * dx + cos * dy) / res;
             }
-            if (!Double.isFinite(ex[i]) || !Double.isFinite(ey[i])) {
-                throw new IllegalArgumentException("segment coordinates must be finite, got beam " + i + " ending at ("
-                        + ex[i] + ", " + ey[i] + ") cells");
+            if (!(Math.abs(ex[i]) <= RayTracer.MAX_COORDINATE) || !(Math.abs(ey[i]) <= RayTracer.MAX_COORDINATE)) {
+                throw new IllegalArgumentException("beam " + i + " of range " + r[i] + " ends at (" + ex[i] + ", "
+                        + ey[i] + ") cells, beyond the +-2^28 cells the traversals take");
             }
-        }
-        double sx;
-        double sy;
-        {
-            double dx = p.x() - ox;
-            double dy = p.y() - oy;
-            sx = (yaw == 0.0 ? dx : cos * dx + sin * dy) / res;
-            sy = (yaw == 0.0 ? dy : -sin * dx + cos * dy) / res;
         }
         int startCol = (int) Math.floor(sx);
         int startRow = (int) Math.floor(sy);
         boolean bresenham = traversal == RayTracer.Traversal.BRESENHAM;
         // the near window: the cells within `near` of the start cell (Chebyshev), inside the grid and the box of
         // the beams' cells; only there can two beams meet
-        double extent = Math.max(Math.abs(sx), Math.abs(sy));
         long c0 = startCol;
         long c1 = startCol;
         long r0 = startRow;
         long r1 = startRow;
         for (int i = 0; i < n; i++) {
             if (returned[i] || clearRange > 0) {
-                extent = Math.max(extent, Math.max(Math.abs(ex[i]), Math.abs(ey[i])));
-                // (saturated to ints: the window and the buffer below come out the same, as they are cut to the
-                // grid and to the beams' ints)
                 int col = (int) Math.floor(ex[i]);
                 int row = (int) Math.floor(ey[i]);
                 endCols[i] = col;
@@ -357,8 +355,7 @@ public final class LogOddsGrid {
             }
         }
         double angles = Math.abs(p.yaw()) + Math.abs(scan.angleMin()) + n * Math.abs(scan.angleIncrement());
-        long near = extent > MAX_EXTENT ? Long.MAX_VALUE / 4
-                : nearRadius(separation(scan.angleIncrement(), n, angles), bresenham);
+        long near = nearRadius(separation(scan.angleIncrement(), n, angles), bresenham);
         // (clamped to [0, cols] and [-1, cols - 1] so that they fit an int; empty if wc1 < wc0)
         wc0 = (int) Math.min(Math.max(Math.max(c0, startCol - near), 0), cols);
         wc1 = (int) Math.max(Math.min(Math.min(c1, startCol + near), cols - 1L), -1);
@@ -762,8 +759,9 @@ public final class LogOddsGrid {
      * the start cell (Bresenham) farther than H from the start. Exact: a visited cell contains a point of the beam,
      * so the beam crosses the disc of radius {@code sqrt(2) / 2} round its centre, at distance {@code D >= H}: two
      * beams through it differ by at most {@code 2 asin(r / D)}, {@code r} the radius plus a slack of 0.02 cells for
-     * the rounding of end points and crossings (coordinates below {@link #MAX_EXTENT}). Bresenham: a cell's centre
-     * lies within 0.5 of the line between the start and end cells' centres, whose direction is off the beam's by
+     * the rounding of end points and crossings (coordinates within {@link RayTracer#MAX_COORDINATE}). Bresenham: a
+     * cell's centre lies within 0.5 of the line between the start and end cells' centres, whose direction is off the
+     * beam's by
      * at most {@code asin(sqrt(2) / (D - 0.5))} at centre distance D along it: no sharing if
      * {@code separation > 2 asin((sqrt(2) + e) / (D - 0.5)) + 2 asin((0.5 + e) / D)}.
      *

@@ -42,6 +42,12 @@ public final class RayTracer {
         boolean visit(int row, int col);
     }
 
+    /**
+     * The largest magnitude of a coordinate, in cells, that the traversals take (their step counts and Bresenham's
+     * error terms then stay within an int): {@code 2^28}, 13 400 km at 0.05 m.
+     */
+    public static final double MAX_COORDINATE = 0x1p28;
+
     private RayTracer() {
     }
 
@@ -55,14 +61,11 @@ public final class RayTracer {
      * @param y1        end, rows
      * @param traversal exact or Bresenham
      * @param visitor   receives the cells
-     * @throws IllegalArgumentException if a coordinate is not finite
+     * @throws IllegalArgumentException if a coordinate is not finite or beyond {@link #MAX_COORDINATE}
      */
     public static void traverse(double x0, double y0, double x1, double y1, Traversal traversal,
             CellVisitor visitor) {
-        if (!Double.isFinite(x0) || !Double.isFinite(y0) || !Double.isFinite(x1) || !Double.isFinite(y1)) {
-            throw new IllegalArgumentException("segment coordinates must be finite, got (" + x0 + ", " + y0 + ") -> ("
-                    + x1 + ", " + y1 + ")");
-        }
+        checkSegment(x0, y0, x1, y1);
         if (traversal == Traversal.BRESENHAM) {
             bresenham((int) Math.floor(x0), (int) Math.floor(y0), (int) Math.floor(x1), (int) Math.floor(y1),
                     visitor);
@@ -84,14 +87,22 @@ public final class RayTracer {
      * @param x1      end, columns
      * @param y1      end, rows
      * @param visitor receives the cells (possibly outside the grid: callers clip)
-     * @throws IllegalArgumentException if a coordinate is not finite
+     * @throws IllegalArgumentException if a coordinate is not finite or beyond {@link #MAX_COORDINATE}
      */
     public static void traverseClosed(double x0, double y0, double x1, double y1, CellVisitor visitor) {
+        checkSegment(x0, y0, x1, y1);
+        exact(x0, y0, x1, y1, true, visitor);
+    }
+
+    private static void checkSegment(double x0, double y0, double x1, double y1) {
         if (!Double.isFinite(x0) || !Double.isFinite(y0) || !Double.isFinite(x1) || !Double.isFinite(y1)) {
             throw new IllegalArgumentException("segment coordinates must be finite, got (" + x0 + ", " + y0 + ") -> ("
                     + x1 + ", " + y1 + ")");
         }
-        exact(x0, y0, x1, y1, true, visitor);
+        if (Math.max(Math.max(Math.abs(x0), Math.abs(y0)), Math.max(Math.abs(x1), Math.abs(y1))) > MAX_COORDINATE) {
+            throw new IllegalArgumentException("segment coordinates must be within +-2^28 cells, got (" + x0 + ", "
+                    + y0 + ") -> (" + x1 + ", " + y1 + ")");
+        }
     }
 
     private static void exact(double x0, double y0, double x1, double y1, boolean closed, CellVisitor visitor) {
@@ -168,6 +179,7 @@ public final class RayTracer {
      * @param from the start point
      * @param to   the end point
      * @return the first occupied cell inside the grid, or empty if the segment is clear
+     * @throws IllegalArgumentException if a point lies farther than {@link #MAX_COORDINATE} cells from the origin
      */
     public static Optional<Cell> firstHit(OccupancyGrid grid, WorldPoint from, WorldPoint to) {
         Objects.requireNonNull(grid, "grid");

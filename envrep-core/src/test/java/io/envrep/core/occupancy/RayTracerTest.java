@@ -1,6 +1,7 @@
 package io.envrep.core.occupancy;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.envrep.core.grid.Cell;
@@ -199,5 +200,44 @@ class RayTracerTest {
             }
         }
         assertEquals(0, sideCells, "diagonal steps between cell centres visit only the two cells");
+    }
+
+    @Test
+    void traversals_refuseCoordinatesBeyondTheirRange_andTakeThemAtIt() {
+        // beyond 2^28 cells Bresenham's error terms would overflow an int (the traversal then did not end) and the
+        // exact traversal's step count too; at the limit a visitor that stops at once sees the start cell only
+        double m = RayTracer.MAX_COORDINATE;
+        double[][] beyond = {{0, 0, m * 2, 1}, {0, 0, 1, -m - 1}, {-m * 1.5, 0, 0, 0}, {0, Double.NaN, 0, 0}};
+        for (double[] s : beyond) {
+            for (RayTracer.Traversal t : RayTracer.Traversal.values()) {
+                IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
+                        () -> RayTracer.traverse(s[0], s[1], s[2], s[3], t, (row, col) -> true));
+                assertTrue(e.getMessage().startsWith("segment coordinates must be"), e.getMessage());
+            }
+            assertThrows(IllegalArgumentException.class,
+                    () -> RayTracer.traverseClosed(s[0], s[1], s[2], s[3], (row, col) -> true));
+        }
+        for (RayTracer.Traversal t : RayTracer.Traversal.values()) {
+            List<Cell> seen = new ArrayList<>();
+            RayTracer.traverse(0.5, 0.5, m, -m, t, (row, col) -> seen.add(new Cell(row, col)) && false);
+            assertEquals(List.of(new Cell(0, 0)), seen, t.toString());
+        }
+    }
+
+    @Test
+    void bresenham_atTheCoordinateLimit_endsInTheEndCell() {
+        // a 2^28-cell line, the longest the traversal takes: it reaches the end cell after one step per column
+        int m = (int) RayTracer.MAX_COORDINATE;
+        long[] visits = new long[1];
+        int[] last = new int[2];
+        RayTracer.traverse(-m + 0.5, 0.5, m - 0.5, 7.5, RayTracer.Traversal.BRESENHAM, (row, col) -> {
+            visits[0]++;
+            last[0] = row;
+            last[1] = col;
+            return true;
+        });
+        assertEquals(2L * m, visits[0]);
+        assertEquals(7, last[0]);
+        assertEquals(m - 1, last[1]);
     }
 }

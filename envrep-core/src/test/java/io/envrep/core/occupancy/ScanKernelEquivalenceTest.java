@@ -1,6 +1,7 @@
 package io.envrep.core.occupancy;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.envrep.core.grid.GridGeometry;
@@ -370,6 +371,62 @@ class ScanKernelEquivalenceTest {
         }
         return new LaserScan(new Pose2D(x, y, random.nextDouble() * 2 * Math.PI - Math.PI),
                 -beams * increment / 2, increment, ranges, rangeMax);
+    }
+
+    @Test
+    void insert_equalsTheLegacyInsertion_withBeamsMillionsOfCellsLong() {
+        // beams and clearing to 2 * 10^4 m at 0.05 m (up to 4 * 10^5 cells) across small preset grids, sensors
+        // inside and near them: long rays clipped by the grid
+        Random random = new Random(333_333L);
+        for (int trial = 0; trial < 8; trial++) {
+            RayTracer.Traversal t = RayTracer.Traversal.values()[trial % 2];
+            GridGeometry g = new GridGeometry(40 + random.nextInt(40), 40 + random.nextInt(40), 0.05,
+                    new Pose2D(-1, -1, trial % 4 < 2 ? 0.0 : 0.3));
+            LegacyLogOddsGrid expected = LegacyLogOddsGrid.of(g, SensorModel.OCTOMAP);
+            LogOddsGrid actual = LogOddsGrid.of(g, SensorModel.OCTOMAP);
+            for (int s = 0; s < 4; s++) {
+                float[] ranges = new float[60];
+                for (int i = 0; i < ranges.length; i++) {
+                    ranges[i] = (float) (i % 3 == 0 ? 1e4 * (1 + random.nextDouble()) : random.nextDouble() * 5);
+                }
+                LaserScan scan = new LaserScan(new Pose2D(random.nextDouble() * 3 - 1.2, random.nextDouble() * 3 - 1.2,
+                        random.nextDouble() * 6), -Math.PI / 2, Math.PI / 59, ranges, s < 2 ? 1e6 : 4);
+                double clear = s % 2 == 0 ? 0 : 1e4;
+                assertEquals(expected.insert(scan, clear, t), actual.insert(scan, clear, t), "updates, trial "
+                        + trial + " scan " + s);
+            }
+            assertSameGrid(expected, actual, "trial " + trial + " " + t);
+        }
+    }
+
+    @Test
+    void insert_refusesSensorsAndBeamEndsBeyondTheTraversalsRange_andUpdatesNothing() {
+        GridGeometry g = new GridGeometry(30, 30, 0.05, new Pose2D(-1, -1, 0));
+        for (RayTracer.Traversal t : RayTracer.Traversal.values()) {
+            LogOddsGrid grid = LogOddsGrid.of(g, SensorModel.OCTOMAP);
+            // 2^28 cells at 0.05 m are about 1.34 * 10^7 m
+            LaserScan far = new LaserScan(new Pose2D(0, 0, 0), 0, 0.01, new float[] {1, 2e7f, 1}, 1e9);
+            IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> grid.insert(far, 0, t));
+            assertTrue(e.getMessage().startsWith("beam 1 of range 2.0E7 ends at ("), e.getMessage());
+            assertTrue(e.getMessage().endsWith("cells, beyond the +-2^28 cells the traversals take"), e.getMessage());
+            // a no-return beam cleared to 2 * 10^7 m
+            LaserScan clearing = new LaserScan(new Pose2D(0, 0, 0), 0, 0.01, new float[] {1, Float.NaN}, 1e9);
+            grid.insert(clearing, 0, t);
+            e = assertThrows(IllegalArgumentException.class, () -> grid.insert(clearing, 2e7, t));
+            assertTrue(e.getMessage().startsWith("beam 1 of range NaN ends at ("), e.getMessage());
+            LaserScan remote = new LaserScan(new Pose2D(2e7, 0, 0), 0, 0.01, new float[] {1}, 5);
+            e = assertThrows(IllegalArgumentException.class, () -> grid.insert(remote, 0, t));
+            assertTrue(e.getMessage().startsWith("the sensor at ("), e.getMessage());
+            // only the first insertion of `clearing`, without clearing, updated cells: its beam of 1 m
+            LogOddsGrid once = LogOddsGrid.of(g, SensorModel.OCTOMAP);
+            once.insert(clearing, 0, t);
+            for (int r = 0; r < g.rows(); r++) {
+                for (int c = 0; c < g.cols(); c++) {
+                    assertEquals(Float.floatToIntBits(once.logOdds(r, c)), Float.floatToIntBits(grid.logOdds(r, c)),
+                            "cell (" + r + ", " + c + ")");
+                }
+            }
+        }
     }
 
     @Test
