@@ -374,7 +374,7 @@ class ScanKernelEquivalenceTest {
     }
 
     @Test
-    void insert_equalsTheLegacyInsertion_withBeamsMillionsOfCellsLong() {
+    void insert_equalsTheLegacyInsertion_withBeamsFarBeyondTheGrid() {
         // beams and clearing to 2 * 10^4 m at 0.05 m (up to 4 * 10^5 cells) across small preset grids, sensors
         // inside and near them: long rays clipped by the grid
         Random random = new Random(333_333L);
