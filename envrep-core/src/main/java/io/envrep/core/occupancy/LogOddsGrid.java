@@ -25,6 +25,11 @@ public final class LogOddsGrid {
 
     /** Fewer bits than this in a 64 x 64 block of the column-major window are folded one by one, not transposed. */
     private static final int SPARSE_BLOCK = 96;
+    /**
+     * The largest magnitude of a grid coordinate, cells, of a sensor or beam end that {@link #insert} takes: its
+     * kernels' int step counts and Bresenham's error terms then hold ({@code 2^28}, 13 400 km at 0.05 m).
+     */
+    static final double MAX_COORDINATE = 0x1p28;
     /** The octant bit of a beam whose major axis is x. */
     private static final int X_MAJOR = 4;
     private static final int OCTANT_FIELDS = 8;
@@ -250,7 +255,7 @@ public final class LogOddsGrid {
      * @param traversal  exact or Bresenham ray cells
      * @return the number of cell updates made: the distinct cells updated, each once (a hit or a miss)
      * @throws IllegalArgumentException if clearRange is negative or not finite, or the sensor or a beam's end lies
-     *                                  beyond {@link RayTracer#MAX_COORDINATE} cells of the grid's origin (nothing
+     *                                  beyond {@link #MAX_COORDINATE} cells of the grid's origin (nothing
      *                                  is updated; a growing grid may have grown)
      */
     public int insert(LaserScan scan, double clearRange, RayTracer.Traversal traversal) {
@@ -313,7 +318,7 @@ public final class LogOddsGrid {
             sx = (yaw == 0.0 ? dx : cos * dx + sin * dy) / res;
             sy = (yaw == 0.0 ? dy : -sin * dx + cos * dy) / res;
         }
-        if (!(Math.abs(sx) <= RayTracer.MAX_COORDINATE) || !(Math.abs(sy) <= RayTracer.MAX_COORDINATE)) {
+        if (!(Math.abs(sx) <= MAX_COORDINATE) || !(Math.abs(sy) <= MAX_COORDINATE)) {
             throw new IllegalArgumentException("the sensor at (" + sx + ", " + sy
                     + ") cells is beyond the +-2^28 cells the traversals take");
         }
@@ -328,7 +333,7 @@ public final class LogOddsGrid {
                 ex[i] = (cos * dx + sin * dy) / res;
                 ey[i] = (-sin * dx + cos * dy) / res;
             }
-            if (!(Math.abs(ex[i]) <= RayTracer.MAX_COORDINATE) || !(Math.abs(ey[i]) <= RayTracer.MAX_COORDINATE)) {
+            if (!(Math.abs(ex[i]) <= MAX_COORDINATE) || !(Math.abs(ey[i]) <= MAX_COORDINATE)) {
                 throw new IllegalArgumentException("beam " + i + " of range " + r[i] + " ends at (" + ex[i] + ", "
                         + ey[i] + ") cells, beyond the +-2^28 cells the traversals take");
             }
@@ -759,7 +764,7 @@ public final class LogOddsGrid {
      * the start cell (Bresenham) farther than H from the start. Exact: a visited cell contains a point of the beam,
      * so the beam crosses the disc of radius {@code sqrt(2) / 2} round its centre, at distance {@code D >= H}: two
      * beams through it differ by at most {@code 2 asin(r / D)}, {@code r} the radius plus a slack of 0.02 cells for
-     * the rounding of end points and crossings (coordinates within {@link RayTracer#MAX_COORDINATE}). Bresenham: a
+     * the rounding of end points and crossings (coordinates within {@link #MAX_COORDINATE}). Bresenham: a
      * cell's centre lies within 0.5 of the line between the start and end cells' centres, whose direction is off the
      * beam's by
      * at most {@code asin(sqrt(2) / (D - 0.5))} at centre distance D along it: no sharing if

@@ -42,11 +42,8 @@ public final class RayTracer {
         boolean visit(int row, int col);
     }
 
-    /**
-     * The largest magnitude of a coordinate, in cells, that the traversals take (their step counts and Bresenham's
-     * error terms then stay within an int): {@code 2^28}, 13 400 km at 0.05 m.
-     */
-    public static final double MAX_COORDINATE = 0x1p28;
+    /** The largest magnitude of a coordinate, in cells, that the traversals take ({@code 2^31 - 1}: int indices). */
+    public static final double MAX_COORDINATE = Integer.MAX_VALUE;
 
     private RayTracer() {
     }
@@ -100,8 +97,8 @@ public final class RayTracer {
                     + x1 + ", " + y1 + ")");
         }
         if (Math.max(Math.max(Math.abs(x0), Math.abs(y0)), Math.max(Math.abs(x1), Math.abs(y1))) > MAX_COORDINATE) {
-            throw new IllegalArgumentException("segment coordinates must be within +-2^28 cells, got (" + x0 + ", "
-                    + y0 + ") -> (" + x1 + ", " + y1 + ")");
+            throw new IllegalArgumentException("segment coordinates must be within +-(2^31 - 1) cells, got (" + x0
+                    + ", " + y0 + ") -> (" + x1 + ", " + y1 + ")");
         }
     }
 
@@ -119,14 +116,14 @@ public final class RayTracer {
         if (!visitor.visit(cy, cx)) {
             return;
         }
-        int steps = Math.abs(ex - cx) + Math.abs(ey - cy);
+        long steps = Math.abs((long) ex - cx) + Math.abs((long) ey - cy);
         // distances from the start to the next x and y boundaries (moving up: the next integer; moving down: the
         // current cell's own edge); each grows by one cell per step along its axis. An axis with no steps left
         // gets an infinite distance, so the comparison below never picks it and needs no special case.
         double nx = cx == ex ? Double.POSITIVE_INFINITY : sx > 0 ? cx + 1 - x0 : x0 - cx;
         double ny = cy == ey ? Double.POSITIVE_INFINITY : sy > 0 ? cy + 1 - y0 : y0 - cy;
         double corner = closed ? 1e-9 * (adx + ady) : 0;
-        for (int i = 0; i < steps && (cx != ex || cy != ey); i++) {
+        for (long i = 0; i < steps && (cx != ex || cy != ey); i++) {
             // compare the crossing times nx / adx and ny / ady without dividing (an infinite side never wins)
             double c = nx == Double.POSITIVE_INFINITY ? 1 : ny == Double.POSITIVE_INFINITY ? -1 : nx * ady - ny * adx;
             if (closed && Math.abs(c) <= corner) {
@@ -149,18 +146,19 @@ public final class RayTracer {
     }
 
     private static void bresenham(int x0, int y0, int x1, int y1, CellVisitor visitor) {
-        int dx = Math.abs(x1 - x0);
-        int dy = Math.abs(y1 - y0);
+        // (the error terms in long: with ends anywhere in the int range they reach 2^33)
+        long dx = Math.abs((long) x1 - x0);
+        long dy = Math.abs((long) y1 - y0);
         int sx = x0 < x1 ? 1 : -1;
         int sy = y0 < y1 ? 1 : -1;
-        int err = dx - dy;
+        long err = dx - dy;
         int x = x0;
         int y = y0;
         while (true) {
             if (!visitor.visit(y, x) || (x == x1 && y == y1)) {
                 return;
             }
-            int e2 = 2 * err;
+            long e2 = 2 * err;
             if (e2 > -dy) {
                 err -= dy;
                 x += sx;

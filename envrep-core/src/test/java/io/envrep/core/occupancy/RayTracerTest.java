@@ -203,11 +203,9 @@ class RayTracerTest {
     }
 
     @Test
-    void traversals_refuseCoordinatesBeyondTheirRange_andTakeThemAtIt() {
-        // beyond 2^28 cells Bresenham's error terms would overflow an int (the traversal then did not end) and the
-        // exact traversal's step count too; at the limit a visitor that stops at once sees the start cell only
+    void traversals_refuseCoordinatesBeyondTheIntRange_andTakeThemAtIt() {
         double m = RayTracer.MAX_COORDINATE;
-        double[][] beyond = {{0, 0, m * 2, 1}, {0, 0, 1, -m - 1}, {-m * 1.5, 0, 0, 0}, {0, Double.NaN, 0, 0}};
+        double[][] beyond = {{0, 0, 3e9, 1}, {0, 0, 1, -m - 1}, {-2.5e9, 0, 0, 0}, {0, Double.NaN, 0, 0}};
         for (double[] s : beyond) {
             for (RayTracer.Traversal t : RayTracer.Traversal.values()) {
                 IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
@@ -225,19 +223,32 @@ class RayTracerTest {
     }
 
     @Test
-    void bresenham_atTheCoordinateLimit_endsInTheEndCell() {
-        // a 2^28-cell line, the longest the traversal takes: it reaches the end cell after one step per column
-        int m = (int) RayTracer.MAX_COORDINATE;
-        long[] visits = new long[1];
-        int[] last = new int[2];
-        RayTracer.traverse(-m + 0.5, 0.5, m - 0.5, 7.5, RayTracer.Traversal.BRESENHAM, (row, col) -> {
-            visits[0]++;
-            last[0] = row;
-            last[1] = col;
-            return true;
-        });
-        assertEquals(2L * m, visits[0]);
-        assertEquals(7, last[0]);
-        assertEquals(m - 1, last[1]);
+    void traversals_acrossTheIntRange_followTheirClosedForms() {
+        // ends 2^31 apart in x: Bresenham's error terms and the exact traversal's step count exceed an int (the
+        // traversal used to run on without end, or stop at the start cell); the first 10^4 cells follow the closed
+        // forms: Bresenham's row after k columns is floor((2 k dy + dx - 1) / (2 dx)); the exact traversal steps
+        // one cell at a time, right or up, with each cell's centre within a cell of the line
+        long x0 = -(1L << 30) - 7;
+        long x1 = (1L << 31) - 9;
+        long y1 = 1L << 29;
+        long dx = x1 - x0;
+        for (RayTracer.Traversal t : RayTracer.Traversal.values()) {
+            List<int[]> seen = new ArrayList<>();
+            RayTracer.traverse(x0 + 0.5, 0.5, x1 + 0.5, y1 + 0.5, t,
+                    (row, col) -> seen.add(new int[] {row, col}) && seen.size() < 10_000);
+            assertEquals(10_000, seen.size(), t.toString());
+            for (int k = 1; k < seen.size(); k++) {
+                int[] a = seen.get(k - 1);
+                int[] c = seen.get(k);
+                if (t == RayTracer.Traversal.BRESENHAM) {
+                    assertEquals(x0 + k, c[1], "column " + k);
+                    assertEquals((2 * k * y1 + dx - 1) / (2 * dx), c[0], "row " + k);
+                } else {
+                    assertEquals(1, (c[1] - a[1]) + (c[0] - a[0]), "step " + k);
+                    double y = 0.5 + (c[1] - x0) * (double) y1 / dx;
+                    assertTrue(Math.abs(c[0] + 0.5 - y) < 1, "cell " + k + ": " + c[0] + ", " + c[1]);
+                }
+            }
+        }
     }
 }
