@@ -318,7 +318,7 @@ public final class LogOddsGrid {
             sx = (yaw == 0.0 ? dx : cos * dx + sin * dy) / res;
             sy = (yaw == 0.0 ? dy : -sin * dx + cos * dy) / res;
         }
-        if (!(Math.abs(sx) <= MAX_COORDINATE) || !(Math.abs(sy) <= MAX_COORDINATE)) {
+        if (!withinKernels(sx, sy)) {
             throw new IllegalArgumentException("the sensor at (" + sx + ", " + sy
                     + ") cells is beyond the +-2^28 cells the traversals take");
         }
@@ -333,7 +333,7 @@ public final class LogOddsGrid {
                 ex[i] = (cos * dx + sin * dy) / res;
                 ey[i] = (-sin * dx + cos * dy) / res;
             }
-            if (!(Math.abs(ex[i]) <= MAX_COORDINATE) || !(Math.abs(ey[i]) <= MAX_COORDINATE)) {
+            if (!withinKernels(ex[i], ey[i])) {
                 throw new IllegalArgumentException("beam " + i + " of range " + r[i] + " ends at (" + ex[i] + ", "
                         + ey[i] + ") cells, beyond the +-2^28 cells the traversals take");
             }
@@ -343,10 +343,10 @@ public final class LogOddsGrid {
         boolean bresenham = traversal == RayTracer.Traversal.BRESENHAM;
         // the near window: the cells within `near` of the start cell (Chebyshev), inside the grid and the box of
         // the beams' cells; only there can two beams meet
-        long c0 = startCol;
-        long c1 = startCol;
-        long r0 = startRow;
-        long r1 = startRow;
+        int c0 = startCol;
+        int c1 = startCol;
+        int r0 = startRow;
+        int r1 = startRow;
         for (int i = 0; i < n; i++) {
             if (returned[i] || clearRange > 0) {
                 int col = (int) Math.floor(ex[i]);
@@ -380,8 +380,8 @@ public final class LogOddsGrid {
             touchedBits = new long[n];
         }
         octants(startCol, startRow);
-        // every beam's cells fit: its start and end cells lie in the box (whose bounds are ints)
-        int need = RayCells.capacity((int) c0, (int) r0, (int) c1, (int) r1, rows, cols);
+        // every beam's cells fit: its start and end cells lie in the box
+        int need = RayCells.capacity(c0, r0, c1, r1, rows, cols);
         if (cells.length < need) {
             cells = new int[Math.max(need, Math.min(2 * cells.length, rows + cols + 1))];
         }
@@ -431,6 +431,11 @@ public final class LogOddsGrid {
             }
         }
         return far + applyWindow();
+    }
+
+    /** Whether grid coordinates, cells, lie within {@link #MAX_COORDINATE} (false for NaN). */
+    private static boolean withinKernels(double x, double y) {
+        return Math.abs(x) <= MAX_COORDINATE && Math.abs(y) <= MAX_COORDINATE;
     }
 
     /**

@@ -259,8 +259,9 @@ final class RayCells {
     }
 
     /**
-     * Bresenham's cells between two end cells, as {@link RayTracer}'s (the same error recurrence, in the same int
-     * arithmetic).
+     * Bresenham's cells between two end cells, as {@link RayTracer}'s: the same error recurrence, in int arithmetic,
+     * which takes the values of RayTracer's long terms for end cells within {@link LogOddsGrid#MAX_COORDINATE} of
+     * the origin.
      *
      * @param x0   start column
      * @param y0   start row
