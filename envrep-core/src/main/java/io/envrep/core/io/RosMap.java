@@ -8,7 +8,10 @@ import io.envrep.core.internal.ByteRuns;
 import io.envrep.core.internal.GreyImage;
 import io.envrep.core.internal.GridAccess;
 import io.envrep.core.internal.PgmCodec;
+import java.awt.color.ColorSpace;
 import java.awt.image.BufferedImage;
+import java.awt.image.ColorModel;
+import java.awt.image.IndexColorModel;
 import java.awt.image.Raster;
 import java.io.IOException;
 import java.io.InputStream;
@@ -47,8 +50,10 @@ import org.yaml.snakeyaml.error.YAMLException;
  * (PNG grey, RGB, with alpha; BMP).
  *
  * <p>Writing (map_saver): trinary images with pixels 254 free, 0 occupied, 205 unknown and the fixed thresholds
- * 0.65 / 0.196 in the YAML; scale images with grey {@code 255 (100 - v) / 100} (rounded) and unknown fully
- * transparent in a PNG, or grey 205 in a PGM; raw images with {@code v}, unknown 255.
+ * 0.65 / 0.196 in the YAML; scale images with grey {@code 255 (100 - v) / 100} (rounded) and unknown (a value
+ * outside 0..100) fully transparent, so in a PNG only (nav2 saves scale maps as PNG by default; a PGM has no
+ * transparency, and a scale map with unknown cells is refused rather than written with them turned into free
+ * space); raw images with {@code v}, unknown 255.
  */
 public final class RosMap {
 
@@ -324,6 +329,15 @@ public final class RosMap {
         out.flush();
     }
 
+    /** How many values a scale-mode image writes as unknown: those outside 0..100. */
+    private static long scaleUnknown(OccupancyValues values) {
+        long n = 0;
+        for (byte v : values.valuesView()) {
+            n += v < 0 || v > 100 ? 1 : 0;
+        }
+        return n;
+    }
+
     /**
      * Writes the image of a map in a mode (map_saver's pixel rules, see the class comment).
      *
@@ -331,10 +345,18 @@ public final class RosMap {
      * @param mode   the mode
      * @param format the image format
      * @param out    the destination; written, not closed
-     * @throws IOException if writing fails
+     * @throws IOException              if writing fails
+     * @throws IllegalArgumentException for scale mode in a PGM image if a value is unknown (nothing is written)
      */
     public static void writeImage(OccupancyValues values, Mode mode, ImageFormat format, OutputStream out)
             throws IOException {
+        if (mode == Mode.SCALE && format == ImageFormat.PGM) {
+            long unknown = scaleUnknown(values);
+            if (unknown > 0) {
+                throw new IllegalArgumentException("a scale-mode map keeps its " + unknown + " unknown cells as "
+                        + "transparent pixels, which a PGM image cannot hold: write it as PNG");
+            }
+        }
         GridGeometry g = values.geometry();
         int w = g.cols();
         int h = g.rows();
@@ -353,14 +375,15 @@ public final class RosMap {
                                 : x >= OccupancyValues.OCCUPIED_AT_LEAST ? 0 : 205;
                         break;
                     case SCALE:
-                        pixel = x < 0 ? 205 : (int) Math.round(255.0 * (100 - x) / 100.0);
+                        // unknown: grey 0.5 under full transparency, as nav2 (only a PNG gets here with one)
+                        pixel = x < 0 || x > 100 ? 128 : (int) Math.round(255.0 * (100 - x) / 100.0);
                         break;
                     default:
                         pixel = x < 0 ? 255 : x;
                 }
                 grey[dst + c] = (byte) pixel;
                 if (alpha != null) {
-                    alpha[dst + c] = (byte) (x < 0 ? 0 : 255);
+                    alpha[dst + c] = (byte) (x < 0 || x > 100 ? 0 : 255);
                 }
             }
         }
@@ -428,15 +451,16 @@ public final class RosMap {
     }
 
     /**
-     * Grey samples of a decoded image: the grey channel of a plain grey image (8 or 16 bits), else R + G + B of the
-     * image's 8-bit sRGB colours (maxValue 765: p = (765 - (R + G + B)) / 765 is the mean-of-channels rule), with
-     * its alpha. Indexed, 1-bit and 16-bit colour images all go through the colour model.
+     * Grey samples of a decoded image: the stored grey samples of a grey image (1 to 16 bits, with or without alpha;
+     * read from the raster, since the colour model would convert them from linear grey to sRGB), else R + G + B of
+     * the image's 8-bit sRGB colours (maxValue 765: p = (765 - (R + G + B)) / 765 is the mean-of-channels rule),
+     * with its alpha. Indexed and colour images go through the colour model.
      */
     private static GreyImage toGrey(BufferedImage img) {
         int w = img.getWidth();
         int h = img.getHeight();
-        int type = img.getType();
-        if (type == BufferedImage.TYPE_BYTE_GRAY || type == BufferedImage.TYPE_USHORT_GRAY) {
+        ColorModel model = img.getColorModel();
+        if (!(model instanceof IndexColorModel) && model.getColorSpace().getType() == ColorSpace.TYPE_GRAY) {
             Raster raster = img.getRaster();
             char[] samples = new char[w * h];
             int[] row = new int[w];
@@ -446,7 +470,19 @@ public final class RosMap {
                     samples[y * w + x] = (char) row[x];
                 }
             }
-            return new GreyImage(w, h, type == BufferedImage.TYPE_BYTE_GRAY ? 255 : 65535, samples, null, 0, null);
+            byte[] alpha = null;
+            if (model.hasAlpha()) {
+                // opaque is the band's largest value; anything less reads as below 255
+                int opaque = (1 << model.getComponentSize(1)) - 1;
+                alpha = new byte[w * h];
+                for (int y = 0; y < h; y++) {
+                    raster.getSamples(0, y, w, 1, 1, row);
+                    for (int x = 0; x < w; x++) {
+                        alpha[y * w + x] = (byte) (row[x] == opaque ? 255 : Math.min(254, row[x] * 255 / opaque));
+                    }
+                }
+            }
+            return new GreyImage(w, h, (1 << model.getComponentSize(0)) - 1, samples, null, 0, alpha);
         }
         boolean hasAlpha = img.getColorModel().hasAlpha();
         char[] samples = new char[w * h];

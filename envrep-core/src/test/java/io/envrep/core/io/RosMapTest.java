@@ -159,6 +159,97 @@ class RosMapTest {
         }
     }
 
+    /**
+     * The spectrum (every grey value once) as a PNG of each kind javax.imageio writes: grey 8- and 16-bit, grey
+     * with alpha (all opaque), RGB and RGBA with R = G = B. Each gives the utest's trinary counts, the grey samples
+     * as stored (a grey image's colour model would turn them into sRGB values first), and the PNG header's colour
+     * type shows which kind the file is.
+     */
+    @ParameterizedTest
+    @CsvSource({"GREY8, 0", "GREY16, 0", "GREY_ALPHA8, 4", "GREY_ALPHA16, 4", "RGB, 2", "RGBA, 6"})
+    void read_spectrumPng_ofEveryKind_givesMapServerCounts(String kind, int colourType) throws IOException {
+        BufferedImage img = spectrumPng(kind);
+        ImageIO.write(img, "png", dir.resolve("spectrum.png").toFile());
+        assertEquals(colourType, Files.readAllBytes(dir.resolve("spectrum.png"))[25]);
+        Files.writeString(dir.resolve("spectrum.yaml"), "image: spectrum.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
+                + "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.1\n");
+        byte[] v = RosMap.read(dir.resolve("spectrum.yaml")).values().copyValues();
+        int[] counts = new int[3];
+        for (byte b : v) {
+            counts[b == 100 ? 0 : b == 0 ? 1 : 2]++;
+        }
+        assertEquals(90, counts[0], kind);
+        assertEquals(26, counts[1], kind);
+        assertEquals(140, counts[2], kind);
+        // raw mode reads the grey value on the 8-bit scale (16-bit: v * 257 * 255 / 65535 = v)
+        Files.writeString(dir.resolve("spectrum.yaml"), "image: spectrum.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
+                + "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.1\nmode: raw\n");
+        OccupancyValues raw = RosMap.read(dir.resolve("spectrum.yaml")).values();
+        // image row 0 is the map's top row (15); grey v sits at image (v / 16, v % 16)
+        assertEquals(37, raw.value(15 - 37 / 16, 37 % 16), kind);
+        assertEquals(-1, raw.value(15 - 101 / 16, 101 % 16), kind);
+        assertEquals(0, raw.value(15, 0), kind);
+    }
+
+    private static BufferedImage spectrumPng(String kind) {
+        boolean wide = kind.endsWith("16");
+        if (kind.startsWith("GREY")) {
+            boolean alpha = kind.contains("ALPHA");
+            java.awt.image.ColorModel cm = new java.awt.image.ComponentColorModel(
+                    java.awt.color.ColorSpace.getInstance(java.awt.color.ColorSpace.CS_GRAY), alpha, false,
+                    alpha ? java.awt.Transparency.TRANSLUCENT : java.awt.Transparency.OPAQUE,
+                    wide ? java.awt.image.DataBuffer.TYPE_USHORT : java.awt.image.DataBuffer.TYPE_BYTE);
+            java.awt.image.WritableRaster r = cm.createCompatibleWritableRaster(16, 16);
+            for (int v = 0; v < 256; v++) {
+                r.setSample(v % 16, v / 16, 0, wide ? v * 257 : v);
+                if (alpha) {
+                    r.setSample(v % 16, v / 16, 1, wide ? 65535 : 255);
+                }
+            }
+            return new BufferedImage(cm, r, false, null);
+        }
+        BufferedImage img = new BufferedImage(16, 16, kind.equals("RGBA") ? BufferedImage.TYPE_INT_ARGB
+                : BufferedImage.TYPE_INT_RGB);
+        for (int v = 0; v < 256; v++) {
+            img.setRGB(v % 16, v / 16, 0xFF000000 | v << 16 | v << 8 | v);
+        }
+        return img;
+    }
+
+    /**
+     * Scale mode keeps unknown cells only as transparent PNG pixels: a PNG round trip keeps every value, a PGM
+     * with an unknown cell is refused before anything is written, and one without unknown cells is written.
+     */
+    @Test
+    void writeImage_scale_keepsUnknownInPng_andRefusesItInPgm() throws IOException {
+        byte[] v = new byte[103];
+        for (int i = 0; i <= 100; i++) {
+            v[i] = (byte) i;
+        }
+        v[101] = -1;
+        v[102] = -1;
+        OccupancyValues values = OccupancyValues.of(GridGeometry.of(1, 103, 0.05), v);
+        Path png = dir.resolve("s.png");
+        try (OutputStream o = Files.newOutputStream(png)) {
+            RosMap.writeImage(values, RosMap.Mode.SCALE, RosMap.ImageFormat.PNG, o);
+        }
+        Files.writeString(dir.resolve("s.yaml"), "image: s.png\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
+                + "occupied_thresh: 1.0\nfree_thresh: 0.0\nmode: scale\n");
+        assertEquals(values, RosMap.read(dir.resolve("s.yaml")).values());
+        java.io.ByteArrayOutputStream pgm = new java.io.ByteArrayOutputStream();
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
+                () -> RosMap.writeImage(values, RosMap.Mode.SCALE, RosMap.ImageFormat.PGM, pgm));
+        assertTrue(e.getMessage().contains("2 unknown cells"), e.getMessage());
+        assertEquals(0, pgm.size());
+        OccupancyValues known = OccupancyValues.of(GridGeometry.of(1, 101, 0.05), java.util.Arrays.copyOf(v, 101));
+        try (OutputStream o = Files.newOutputStream(dir.resolve("s.pgm"))) {
+            RosMap.writeImage(known, RosMap.Mode.SCALE, RosMap.ImageFormat.PGM, o);
+        }
+        Files.writeString(dir.resolve("s.yaml"), "image: s.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
+                + "occupied_thresh: 1.0\nfree_thresh: 0.0\nmode: scale\n");
+        assertEquals(known, RosMap.read(dir.resolve("s.yaml")).values());
+    }
+
     /** At exactly p == occupied_thresh nav2 (>=) says occupied and ROS 1 (>) says unknown. */
     @Test
     void read_pixelExactlyOnThreshold_differsBetweenRules() throws IOException {
