@@ -2,9 +2,11 @@ package io.envrep.cli;
 
 import java.io.IOException;
 import java.io.OutputStream;
+import java.nio.file.FileAlreadyExistsException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
+import java.security.SecureRandom;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -22,6 +24,8 @@ final class AtomicOutputs {
     interface Content {
         void writeTo(OutputStream out) throws IOException;
     }
+
+    private static final SecureRandom RANDOM = new SecureRandom();
 
     private final Map<Path, Content> outputs = new LinkedHashMap<>();
 
@@ -55,7 +59,7 @@ final class AtomicOutputs {
             for (Map.Entry<Path, Content> e : outputs.entrySet()) {
                 Path target = e.getKey();
                 Path dir = target.toAbsolutePath().getParent();
-                Path temp = Files.createTempFile(dir, "." + target.getFileName(), ".tmp");
+                Path temp = newTemporaryFile(dir, "." + target.getFileName());
                 temps.put(target, temp);
                 try (OutputStream out = Files.newOutputStream(temp)) {
                     e.getValue().writeTo(out);
@@ -114,6 +118,24 @@ final class AtomicOutputs {
             Files.deleteIfExists(backup);
         }
         return written;
+    }
+
+    /**
+     * A new empty file in a folder, named from the prefix and a random number, with the default permissions of a new
+     * file (as the umask leaves them, like map_saver's outputs), not the owner-only ones of
+     * {@link Files#createTempFile}, since it becomes an output.
+     */
+    private static Path newTemporaryFile(Path dir, String prefix) throws IOException {
+        for (int attempt = 0; ; attempt++) {
+            Path temp = dir.resolve(prefix + "." + Long.toUnsignedString(RANDOM.nextLong(), 36) + ".tmp");
+            try {
+                return Files.createFile(temp);
+            } catch (FileAlreadyExistsException e) {
+                if (attempt >= 100) {
+                    throw e;
+                }
+            }
+        }
     }
 
     private static void deleteTemps(Map<Path, Path> temps) {

@@ -27,8 +27,9 @@ final class ConvertCommand implements Callable<Integer> {
             description = "for .yaml output: trinary (map_saver, default), scale or raw")
     private RosMap.Mode mode;
 
-    @Option(names = "--image-format", defaultValue = "PGM", paramLabel = "FORMAT",
-            description = "for .yaml output: pgm (default) or png")
+    @Option(names = "--image-format", paramLabel = "FORMAT",
+            description = "for .yaml output: pgm (the default) or png (the default for --mode scale, as nav2: "
+                    + "its unknown cells are transparent pixels)")
     private RosMap.ImageFormat imageFormat;
 
     @Mixin
@@ -38,7 +39,9 @@ final class ConvertCommand implements Callable<Integer> {
     public Integer call() {
         MapFiles.Loaded map = MapFiles.read(in, input);
         AtomicOutputs outputs = new AtomicOutputs();
-        MapFiles.addGrid(outputs, out, map.values(), mode, imageFormat);
+        RosMap.ImageFormat format = imageFormat != null ? imageFormat
+                : mode == RosMap.Mode.SCALE ? RosMap.ImageFormat.PNG : RosMap.ImageFormat.PGM;
+        MapFiles.addGrid(outputs, out, map.values(), mode, format);
         outputs.refuseOverwriting(map.files()).commit();
         return 0;
     }

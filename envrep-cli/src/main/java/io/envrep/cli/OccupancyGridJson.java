@@ -15,6 +15,7 @@ import io.envrep.core.io.ReadLimits;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.OutputStream;
+import java.util.Arrays;
 
 /**
  * A {@code nav_msgs/OccupancyGrid} message as JSON, in rosbridge's shape: {@code header.frame_id},
@@ -71,6 +72,7 @@ final class OccupancyGridJson {
         double[] position = {0, 0};
         double[] quaternion = {0, 0, 0, 1};
         byte[] data = null;
+        boolean sized = true;
         int count = 0;
         try (JsonParser p = FACTORY.createParser(in)) {
             expect(p, p.nextToken() == JsonToken.START_OBJECT, source, "a JSON object");
@@ -100,17 +102,28 @@ final class OccupancyGridJson {
                         }
                     }
                 } else if ("data".equals(field)) {
-                    expect(p, width >= 0 && height >= 0, source, "'info' with width and height before 'data'");
-                    limits.check(source + ": info", width, height);
+                    // sized by 'info' when it came first (the usual order); else grown, within the limit
+                    sized = width >= 0 && height >= 0;
+                    if (sized) {
+                        limits.check(source + ": info", width, height);
+                    }
                     expect(p, p.currentToken() == JsonToken.START_ARRAY, source, "'data' to be a list of int8 values");
-                    data = new byte[(int) (width * height)];
+                    data = new byte[sized ? (int) (width * height) : (int) Math.min(1024, limits.maxCells())];
                     while (p.nextToken() != JsonToken.END_ARRAY) {
                         long v = integer(p, source, "data[" + count + "]");
                         if (v < -1 || v > 100) {
                             throw error(p, source, "data[" + count + "] is " + v + "; expected -1 or 0..100");
                         }
                         if (count >= data.length) {
-                            throw error(p, source, "'data' has more than width x height = " + data.length + " values");
+                            if (sized) {
+                                throw error(p, source, "'data' has more than width x height = " + data.length
+                                        + " values");
+                            }
+                            if (count >= limits.maxCells()) {
+                                throw error(p, source, "'data' has more than the limit of " + limits.maxCells()
+                                        + " cells");
+                            }
+                            data = Arrays.copyOf(data, (int) Math.min(limits.maxCells(), 2L * data.length));
                         }
                         data[count++] = (byte) v;
                     }
@@ -121,14 +134,26 @@ final class OccupancyGridJson {
         } catch (com.fasterxml.jackson.core.exc.InputCoercionException e) {
             JsonLocation l = e.getLocation();
             throw new MapFormatException(source + ": line " + l.getLineNr() + ", column " + l.getColumnNr()
-                    + ": number out of range: " + e.getOriginalMessage());
+                    + ": number out of range: " + plain(e.getOriginalMessage()));
         } catch (JsonParseException e) {
             JsonLocation l = e.getLocation();
             throw new MapFormatException(source + ": line " + l.getLineNr() + ", column " + l.getColumnNr()
-                    + ": malformed JSON: " + e.getOriginalMessage());
+                    + ": malformed JSON: " + plain(e.getOriginalMessage()));
         }
         if (data == null) {
             throw new MapFormatException(source + ": missing 'data'; expected a nav_msgs/OccupancyGrid message");
+        }
+        if (!sized) {
+            if (width < 0 || height < 0) {
+                throw new MapFormatException(source + ": missing info.width or info.height; expected a "
+                        + "nav_msgs/OccupancyGrid message");
+            }
+            limits.check(source + ": info", width, height);
+            if (count != width * height) {
+                throw new MapFormatException(source + ": 'data' has " + count + " values; expected width x height = "
+                        + width * height);
+            }
+            data = Arrays.copyOf(data, count);
         }
         if (count != data.length) {
             throw new MapFormatException(source + ": 'data' has " + count + " values; expected width x height = "
@@ -149,6 +174,11 @@ final class OccupancyGridJson {
         GridGeometry g = new GridGeometry((int) height, (int) width, resolution, new Pose2D(position[0], position[1],
                 yaw));
         return OccupancyValues.of(g, data);
+    }
+
+    /** Jackson's message without the source placeholder it puts in nested locations ("[Source: REDACTED ...]"). */
+    private static String plain(String message) {
+        return message.replaceAll("\\[Source: [^;\\]]*; line: (\\d+), column: (\\d+)]", "(line $1, column $2)");
     }
 
     private static void readOrigin(JsonParser p, String source, double[] position, double[] quaternion)

@@ -152,7 +152,11 @@ class MapCommandsTest {
         "sdf|TEN|2|a signed distance field is written as .npy, .csv or .png, not .yaml",
         "inflate|TEN|2|--radius: must be a finite number of metres >= 0, got -1.0",
         "costmap|TEN|2|inflation radius must be >= the inscribed radius 2.0 m, got 1.0 m",
-        "convert|TEN|2|refusing to write over an input file"})
+        "convert|TEN|2|refusing to write over an input file",
+        "convert-to|BAD_PGM|3|bad.pgm: truncated raster",
+        "convert-to|NPY|3|m.npy: byte 0: not a .npy file",
+        "convert-to|BAD_JSON|3|malformed JSON",
+        "convert-scale-pgm|TEN|3|keeps its 2 unknown cells as transparent pixels, which a PGM image cannot hold"})
     void badInput_exitsWithOneLine_andWritesNothing(String command, String input, int code, String message)
             throws IOException {
         Files.writeString(dir.resolve("bad.pgm"), "P5 4 4 255\n");
@@ -179,6 +183,9 @@ class MapCommandsTest {
             case "costmap" -> List.of("costmap", in, "--inflation-radius", "1", "--cost-scaling", "1",
                     "--inscribed-radius", "2", "--out", out + ".npy");
             case "convert" -> List.of("convert", in, dir.resolve("TenByTen.pgm").toString().replace(".pgm", ".yaml"));
+            case "convert-to" -> List.of("convert", in, out + ".yaml", "--resolution", "1");
+            case "convert-scale-pgm" -> List.of("convert", in, out + ".yaml", "--mode", "scale", "--image-format",
+                    "pgm");
             default -> List.of(command, in);
         };
         long before;
@@ -193,6 +200,67 @@ class MapCommandsTest {
             assertEquals(before, files.count(), "nothing written");
         }
         assertFalse(Files.exists(Path.of(out + ".npy")));
+        assertFalse(Files.exists(Path.of(out + ".yaml")));
+    }
+
+    /**
+     * Scale mode writes a PNG by default (nav2's default), whose transparent pixels keep the unknown cells: the
+     * map comes back cell for cell; a PGM could not hold them (refused, see badInput).
+     */
+    @Test
+    void convert_scaleMode_keepsUnknownCells() throws IOException {
+        Path src = MAPS.resolve("tb3_sandbox/tb3_sandbox.yaml");
+        DemoCommandTest.Result r = run("convert", src.toString(), dir.resolve("s.yaml").toString(), "--mode", "scale");
+        assertEquals(0, r.code(), r.err());
+        assertTrue(Files.exists(dir.resolve("s.png")));
+        assertFalse(Files.exists(dir.resolve("s.pgm")));
+        RosMap.Loaded back = RosMap.read(dir.resolve("s.yaml"));
+        assertEquals(RosMap.Mode.SCALE, back.metadata().mode());
+        assertEquals(RosMap.read(src).values(), back.values());
+    }
+
+    /** JSON objects are unordered: 'data' before 'info' (as sorted keys put it) reads the same grid. */
+    @Test
+    void convert_jsonWithDataBeforeInfo_readsTheSameGrid() throws IOException {
+        Path json = dir.resolve("t.json");
+        assertEquals(0, run("convert", TEN.toString(), json.toString()).code());
+        JsonNode tree = new ObjectMapper().readTree(json.toFile());
+        Path sorted = dir.resolve("sorted.json");
+        Files.writeString(sorted, "{\"data\": " + tree.get("data") + ", \"info\": " + tree.get("info") + "}");
+        assertTrue(Files.readString(sorted).indexOf("\"data\"") < Files.readString(sorted).indexOf("\"info\""));
+        DemoCommandTest.Result r = run("convert", sorted.toString(), dir.resolve("back.yaml").toString());
+        assertEquals(0, r.code(), r.err());
+        assertEquals(RosMap.read(TEN).grid(), RosMap.read(dir.resolve("back.yaml")).grid());
+        Files.writeString(sorted, "{\"data\": [0, 0, 0], \"info\": {\"resolution\": 1, \"width\": 2, "
+                + "\"height\": 2}}");
+        DemoCommandTest.Result bad = run("info", sorted.toString());
+        assertEquals(3, bad.code());
+        assertTrue(bad.err().contains("'data' has 3 values; expected width x height = 4"), bad.err());
+        Files.writeString(sorted, "{\"data\": [0, 0, 0]}");
+        DemoCommandTest.Result none = run("info", sorted.toString());
+        assertEquals(3, none.code());
+        assertTrue(none.err().contains("missing info.width or info.height"), none.err());
+        Files.writeString(sorted, "{\"data\": [0, 0, 0, 0, 0], \"info\": {\"resolution\": 1, \"width\": 5, "
+                + "\"height\": 1}}");
+        DemoCommandTest.Result over = run("info", sorted.toString(), "--max-cells", "4");
+        assertEquals(3, over.code());
+        assertTrue(over.err().contains("'data' has more than the limit of 4 cells"), over.err());
+    }
+
+    /**
+     * Outputs get a new file's usual permissions (what the umask leaves, as map_saver's), not the owner-only ones
+     * of a temporary file.
+     */
+    @Test
+    void outputs_haveTheDefaultPermissionsOfANewFile() throws IOException {
+        org.junit.jupiter.api.Assumptions.assumeTrue(dir.getFileSystem().supportedFileAttributeViews()
+                .contains("posix"));
+        Path reference = Files.createFile(dir.resolve("reference"));
+        assertEquals(0, run("convert", TEN.toString(), dir.resolve("o.yaml").toString()).code());
+        for (String name : List.of("o.yaml", "o.pgm")) {
+            assertEquals(Files.getPosixFilePermissions(reference), Files.getPosixFilePermissions(dir.resolve(name)),
+                    name);
+        }
     }
 
     @Test
