@@ -31,8 +31,8 @@ import picocli.CommandLine.Spec;
         description = "Builds an occupancy map from the FLASER scans of a CARMEN log (.gz read directly) with the "
                 + "seed's log-odds model and OctoMap's sensor model (hit 0.7, miss 0.4, clamping 0.1192 / 0.971): "
                 + "misses along each beam, a hit at its end; a reading >= --range-max is a no-return beam that "
-                + "clears up to --clear-range and marks nothing. The grid grows to fit the scans and is written cut to "
-                + "the observed cells plus --margin.")
+                + "clears up to --clear-range and marks nothing; a reading of 0 or below is invalid and ignored. The "
+                + "grid grows to fit the scans and is written cut to the observed cells plus --margin.")
 final class ScansCommand implements Callable<Integer> {
 
     @Spec

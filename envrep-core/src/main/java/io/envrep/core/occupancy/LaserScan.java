@@ -5,8 +5,9 @@ import java.util.Objects;
 
 /**
  * One planar laser scan: the sensor's world pose, the beam angles and the ranges, as {@code sensor_msgs/LaserScan}.
- * Beam i points at {@code pose.yaw + angleMin + i * angleIncrement}. A range that is not finite, not positive,
- * or {@code >= rangeMax} is a beam with no return.
+ * Beam i points at {@code pose.yaw + angleMin + i * angleIncrement}. A range {@code >= rangeMax} (+Inf included)
+ * is a beam with no return; NaN, 0 or a negative range (-Inf included) is an invalid reading, which insertion
+ * ignores (REP 117's conventions).
  *
  * @param pose           the sensor pose in the world frame
  * @param angleMin       the angle of beam 0 relative to the sensor's heading, radians

@@ -59,13 +59,14 @@ public final class LogOddsGrid {
     // a growing grid before its first scan
     private boolean empty;
     // per-scan buffers: the hit cells (grid index, and bit in the window or -1), the cells or runs of one beam, the
-    // beams' end points and whether they returned
+    // beams' end points, whether they returned and whether they are traced at all
     private int[] touched = new int[0];
     private long[] touchedBits = new long[0];
     private int[] cells = new int[1024];
     private double[] beamX = new double[0];
     private double[] beamY = new double[0];
     private boolean[] returned = new boolean[0];
+    private boolean[] traced = new boolean[0];
     /** The beams' end cells, {@code (int) floor} of their grid coordinates (saturated). */
     private int[] endCols = new int[0];
     private int[] endRows = new int[0];
@@ -221,7 +222,8 @@ public final class LogOddsGrid {
 
     /**
      * Inserts a scan: misses in the cells each beam passes through before its end point, a hit in the end cell; a
-     * beam with no return clears up to {@code clearRange} metres and marks no hit. A cell that is both hit and
+     * beam with no return (a range at or above {@code rangeMax}, +Inf included) clears up to {@code clearRange}
+     * metres and marks no hit; an invalid reading (NaN, 0 or below) is ignored (REP 117). A cell that is both hit and
      * missed in one scan counts as hit, and each cell is updated once per scan (OctoMap's computeUpdate). Cells
      * outside a preset grid are skipped; a growing grid grows first. O(cells visited + window), where the window is
      * the box of cells round the sensor within {@code nearRadius} (about {@code 1.45 / s} cells for beams s
@@ -269,6 +271,7 @@ public final class LogOddsGrid {
             beamX = new double[n];
             beamY = new double[n];
             returned = new boolean[n];
+            traced = new boolean[n];
             endCols = new int[n];
             endRows = new int[n];
         }
@@ -286,8 +289,12 @@ public final class LogOddsGrid {
         double headingSin = Math.sin(p.yaw());
         for (int i = 0; i < n; i++) {
             double range = r[i];
-            returned[i] = range > 0 && range < scan.rangeMax() && Double.isFinite(range);
-            double length = returned[i] ? range : Math.min(clearRange, scan.rangeMax());
+            // NaN, 0 or below (-Inf too) is an invalid reading: the beam is not traced; at or above range_max
+            // (+Inf too) it returned nothing and clears up to clearRange
+            boolean valid = range > 0;
+            returned[i] = valid && range < scan.rangeMax();
+            traced[i] = returned[i] || valid && clearRange > 0;
+            double length = returned[i] ? range : traced[i] ? Math.min(clearRange, scan.rangeMax()) : 0;
             ex[i] = p.x() + length * (headingCos * beamCos[i] - headingSin * beamSin[i]);
             ey[i] = p.y() + length * (headingSin * beamCos[i] + headingCos * beamSin[i]);
             if (!Double.isFinite(ex[i]) || !Double.isFinite(ey[i])) {
@@ -348,7 +355,7 @@ public final class LogOddsGrid {
         int r0 = startRow;
         int r1 = startRow;
         for (int i = 0; i < n; i++) {
-            if (returned[i] || clearRange > 0) {
+            if (traced[i]) {
                 int col = (int) Math.floor(ex[i]);
                 int row = (int) Math.floor(ey[i]);
                 endCols[i] = col;
@@ -390,10 +397,10 @@ public final class LogOddsGrid {
         far = 0;
         hits = 0;
         for (int i = 0; i < n; i++) {
-            boolean returns = returned[i];
-            if (!returns && clearRange == 0) {
+            if (!traced[i]) {
                 continue;
             }
+            boolean returns = returned[i];
             int endCol = endCols[i];
             int endRow = endRows[i];
             boolean endInside = endRow >= 0 && endCol >= 0 && endRow < rows && endCol < cols;

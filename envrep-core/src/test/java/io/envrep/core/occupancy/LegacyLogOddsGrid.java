@@ -168,6 +168,7 @@ final class LegacyLogOddsGrid {
         double[] ex = new double[n];
         double[] ey = new double[n];
         boolean[] returned = new boolean[n];
+        boolean[] traced = new boolean[n];
         Pose2D p = scan.pose();
         double minX = p.x();
         double maxX = p.x();
@@ -179,8 +180,9 @@ final class LegacyLogOddsGrid {
             // the direction as LogOddsGrid computes it: the beam's direction relative to the sensor, rotated
             double a = scan.angleMin() + i * scan.angleIncrement();
             double range = r[i];
-            returned[i] = range > 0 && range < scan.rangeMax() && Double.isFinite(range);
-            double length = returned[i] ? range : Math.min(clearRange, scan.rangeMax());
+            returned[i] = range > 0 && range < scan.rangeMax();
+            traced[i] = returned[i] || range > 0 && clearRange > 0;
+            double length = returned[i] ? range : traced[i] ? Math.min(clearRange, scan.rangeMax()) : 0;
             ex[i] = p.x() + length * (headingCos * Math.cos(a) - headingSin * Math.sin(a));
             ey[i] = p.y() + length * (headingSin * Math.cos(a) + headingCos * Math.sin(a));
             minX = Math.min(minX, ex[i]);
@@ -205,7 +207,7 @@ final class LegacyLogOddsGrid {
             int endCol = (int) Math.floor(tx);
             int endRow = (int) Math.floor(ty);
             boolean hitEnd = returned[i];
-            if (!hitEnd && clearRange == 0) {
+            if (!traced[i]) {
                 continue;
             }
             RayTracer.traverse(sx, sy, tx, ty, traversal, (row, col) -> {

@@ -14,6 +14,8 @@ import net.jqwik.api.Property;
 import net.jqwik.api.constraints.DoubleRange;
 import net.jqwik.api.constraints.Size;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
 
 class LogOddsGridTest {
 
@@ -101,6 +103,27 @@ class LogOddsGridTest {
         assertTrue(Float.isNaN(g.logOdds(4, 0)));
         LogOddsGrid none = LogOddsGrid.of(GridGeometry.of(10, 10, 1.0), SensorModel.OCTOMAP);
         assertEquals(0, none.insert(scan, 0, RayTracer.Traversal.EXACT));
+    }
+
+    /**
+     * REP 117's readings: +Inf and anything at or above range_max return nothing (they clear with a clear range),
+     * NaN, 0 and negative ranges (-Inf too) are invalid and change nothing, whatever the clear range.
+     */
+    @ParameterizedTest
+    @ValueSource(floats = {Float.NaN, 0f, -0f, -2f, Float.NEGATIVE_INFINITY})
+    void insert_invalidReading_isIgnored_evenWithAClearRange(float range) {
+        LogOddsGrid g = LogOddsGrid.of(GridGeometry.of(10, 10, 1.0), SensorModel.OCTOMAP);
+        LaserScan scan = new LaserScan(new Pose2D(0.5, 0.5, Math.PI / 2), 0, 1, new float[] {range}, 50);
+        for (RayTracer.Traversal t : RayTracer.Traversal.values()) {
+            assertEquals(0, g.insert(scan, 3.0, t), t + " " + range);
+        }
+        for (int r = 0; r < 10; r++) {
+            assertTrue(Float.isNaN(g.logOdds(r, 0)));
+        }
+        LaserScan inf = new LaserScan(new Pose2D(0.5, 0.5, Math.PI / 2), 0, 1, new float[] {Float.POSITIVE_INFINITY},
+                50);
+        assertEquals(4, g.insert(inf, 3.0, RayTracer.Traversal.EXACT));
+        assertEquals(0.4, g.probability(3, 0), 1e-6);
     }
 
     @Test

@@ -410,10 +410,11 @@ class ScanKernelEquivalenceTest {
             assertTrue(e.getMessage().startsWith("beam 1 of range 2.0E7 ends at ("), e.getMessage());
             assertTrue(e.getMessage().endsWith("cells, beyond the +-2^28 cells the traversals take"), e.getMessage());
             // a no-return beam cleared to 2 * 10^7 m
-            LaserScan clearing = new LaserScan(new Pose2D(0, 0, 0), 0, 0.01, new float[] {1, Float.NaN}, 1e9);
+            LaserScan clearing = new LaserScan(new Pose2D(0, 0, 0), 0, 0.01, new float[] {1, Float.POSITIVE_INFINITY},
+                    1e9);
             grid.insert(clearing, 0, t);
             e = assertThrows(IllegalArgumentException.class, () -> grid.insert(clearing, 2e7, t));
-            assertTrue(e.getMessage().startsWith("beam 1 of range NaN ends at ("), e.getMessage());
+            assertTrue(e.getMessage().startsWith("beam 1 of range Infinity ends at ("), e.getMessage());
             LaserScan remote = new LaserScan(new Pose2D(2e7, 0, 0), 0, 0.01, new float[] {1}, 5);
             e = assertThrows(IllegalArgumentException.class, () -> grid.insert(remote, 0, t));
             assertTrue(e.getMessage().startsWith("the sensor at ("), e.getMessage());
