@@ -156,13 +156,27 @@ final class AtomicOutputs {
      * @throws CliException USAGE if an output is one of the inputs
      */
     AtomicOutputs refuseOverwriting(List<Path> inputs) {
-        List<Path> in = MapFiles.normalised(inputs);
+        // the same file, whatever the path says: symbolic links, hard links, "..", relative paths
         for (Path target : outputs.keySet()) {
-            if (in.contains(target.toAbsolutePath().normalize())) {
-                throw new CliException(CliException.USAGE, target + ": refusing to write over an input file");
+            for (Path input : inputs) {
+                if (sameFile(target, input)) {
+                    throw new CliException(CliException.USAGE, target + ": refusing to write over an input file");
+                }
             }
         }
         return this;
+    }
+
+    private static boolean sameFile(Path target, Path input) {
+        if (target.toAbsolutePath().normalize().equals(input.toAbsolutePath().normalize())) {
+            return true;
+        }
+        try {
+            return Files.exists(target) && Files.exists(input) && Files.isSameFile(target, input);
+        } catch (IOException e) {
+            throw new CliException(CliException.FAILED, target + ": cannot compare with the input " + input + ": "
+                    + e.getMessage(), e);
+        }
     }
 
     /**

@@ -101,7 +101,10 @@ final class CostmapCommand implements Callable<Integer> {
             options = new InflationLayer.Options(inflationRadius, costScaling, inscribed, inflateUnknown,
                     inflateAroundUnknown);
         } catch (IllegalArgumentException e) {
-            throw new ParameterException(spec.commandLine(), e.getMessage());
+            // name the option the library's message is about
+            String m = e.getMessage();
+            throw new ParameterException(spec.commandLine(), (m.startsWith("cost scaling") ? "--cost-scaling: "
+                    : m.startsWith("inscribed") ? "--inscribed-radius: " : "--inflation-radius: ") + m);
         }
         MapFiles.Loaded loaded = MapFiles.read(map, input);
         CostGrid costs = InflationLayer.inflate(CostGrid.fromOccupancy(loaded.grid(), trackUnknown), options);
@@ -157,13 +160,18 @@ final class CostmapCommand implements Callable<Integer> {
             }
             return robot.inscribed;
         }
+        Footprint f;
         try {
-            Footprint f = robot.robotRadius != null ? Footprint.ofRadius(robot.robotRadius)
+            f = robot.robotRadius != null ? Footprint.ofRadius(robot.robotRadius)
                     : new Footprint(parseFootprint(robot.footprint));
-            return f.padded(padding).inscribedRadius();
         } catch (IllegalArgumentException e) {
             throw new ParameterException(spec.commandLine(), (robot.robotRadius != null ? "--robot-radius: "
                     : "--footprint: ") + e.getMessage());
+        }
+        try {
+            return f.padded(padding).inscribedRadius();
+        } catch (IllegalArgumentException e) {
+            throw new ParameterException(spec.commandLine(), "--footprint-padding: " + e.getMessage());
         }
     }
 

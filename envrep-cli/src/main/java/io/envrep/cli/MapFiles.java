@@ -15,7 +15,6 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 
@@ -156,14 +155,5 @@ final class MapFiles {
             default:
                 requireGridOutput(out);
         }
-    }
-
-    /** The files read from, normalised, to refuse writing over them. */
-    static List<Path> normalised(List<Path> files) {
-        List<Path> n = new ArrayList<>();
-        for (Path p : files) {
-            n.add(p.toAbsolutePath().normalize());
-        }
-        return n;
     }
 }

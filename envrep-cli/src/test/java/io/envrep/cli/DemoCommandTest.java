@@ -14,6 +14,7 @@ import java.io.PrintWriter;
 import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.zip.GZIPInputStream;
 import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
@@ -169,10 +170,16 @@ class DemoCommandTest {
     }
 
     @Test
-    void version_printsVersion() {
+    void version_printsVersion_forTheToolAndEveryCommand() {
         Result r = run("--version");
         assertEquals(0, r.code());
         assertTrue(r.out().startsWith("envrep "), r.out());
+        for (String command : List.of("demo", "info", "convert", "sdf", "inflate", "costmap", "scans", "rasterize",
+                "vectorize", "roadmap", "route", "navgrid")) {
+            Result c = run(command, "--version");
+            assertEquals(0, c.code(), command);
+            assertEquals(r.out(), c.out(), command);
+        }
     }
 
     private static byte[] gunzip(Path gz) throws IOException {

@@ -151,7 +151,7 @@ class MapCommandsTest {
         "info|BAD_JSON|3|malformed JSON",
         "sdf|TEN|2|a signed distance field is written as .npy, .csv or .png, not .yaml",
         "inflate|TEN|2|--radius: must be a finite number of metres >= 0, got -1.0",
-        "costmap|TEN|2|inflation radius must be >= the inscribed radius 2.0 m, got 1.0 m",
+        "costmap|TEN|2|envrep: --inflation-radius: inflation radius must be >= the inscribed radius 2.0 m, got 1.0 m",
         "convert|TEN|2|refusing to write over an input file",
         "convert-to|BAD_PGM|3|bad.pgm: truncated raster",
         "convert-to|NPY|3|m.npy: byte 0: not a .npy file",
@@ -245,6 +245,59 @@ class MapCommandsTest {
         DemoCommandTest.Result over = run("info", sorted.toString(), "--max-cells", "4");
         assertEquals(3, over.code());
         assertTrue(over.err().contains("'data' has more than the limit of 4 cells"), over.err());
+    }
+
+    /** The costmap's option errors name the option; footprints without area or turned inside out are refused. */
+    @ParameterizedTest
+    @CsvSource(delimiter = '|', value = {
+        "--inflation-radius NaN --robot-radius 0.2|--inflation-radius: inflation radius must be finite",
+        "--cost-scaling -1 --robot-radius 0.2|--cost-scaling: cost scaling factor must be finite and >= 0",
+        "--robot-radius 0.2 --footprint-padding NaN|--footprint-padding: footprint padding must be finite",
+        "--robot-radius 0.5 --footprint-padding -1|--footprint-padding: footprint padding -1.0 m would shrink",
+        "--footprint 1,1;1,1;1,1|--footprint: footprint has no area",
+        "--robot-radius -1|--robot-radius: robot radius must be finite and > 0 m"})
+    void costmap_badOptions_nameTheOption(String options, String message) {
+        List<String> args = new java.util.ArrayList<>(List.of("costmap", TEN.toString(), "--out",
+                dir.resolve("c.npy").toString()));
+        if (!options.contains("--inflation-radius")) {
+            args.addAll(List.of("--inflation-radius", "3"));
+        }
+        if (!options.contains("--cost-scaling")) {
+            args.addAll(List.of("--cost-scaling", "1"));
+        }
+        args.addAll(List.of(options.split(" ")));
+        DemoCommandTest.Result r = run(args.toArray(new String[0]));
+        assertEquals(2, r.code(), r.err());
+        assertTrue(r.err().startsWith("envrep: " + message), r.err());
+        assertEquals(1, r.err().lines().count(), r.err());
+        assertFalse(Files.exists(dir.resolve("c.npy")));
+    }
+
+    /** An output reached through a symbolic link (or a hard link) to an input is still that input: refused. */
+    @Test
+    void outputs_throughLinksToAnInput_areRefused() throws IOException {
+        Path maps = Files.createDirectory(dir.resolve("maps"));
+        Files.copy(TEN, maps.resolve("TenByTen.yaml"));
+        Files.copy(MAPS.resolve("ten_by_ten/TenByTen.pgm"), maps.resolve("TenByTen.pgm"));
+        byte[] yaml = Files.readAllBytes(maps.resolve("TenByTen.yaml"));
+        byte[] pgm = Files.readAllBytes(maps.resolve("TenByTen.pgm"));
+        Path link;
+        try {
+            link = Files.createSymbolicLink(dir.resolve("link"), maps);
+        } catch (UnsupportedOperationException | IOException e) {
+            org.junit.jupiter.api.Assumptions.abort("no symbolic links here: " + e);
+            return;
+        }
+        Path in = maps.resolve("TenByTen.yaml");
+        for (Path out : List.of(link.resolve("TenByTen.yaml"), dir.resolve("link/../maps/TenByTen.yaml"))) {
+            DemoCommandTest.Result r = run("inflate", in.toString(), "--radius", "1", "--out", out.toString());
+            assertEquals(2, r.code(), out + ": " + r.err());
+            assertTrue(r.err().contains("refusing to write over an input file"), r.err());
+        }
+        Files.createLink(dir.resolve("hard.yaml"), maps.resolve("TenByTen.yaml"));
+        assertEquals(2, run("convert", in.toString(), dir.resolve("hard.yaml").toString()).code());
+        assertArrayEquals(yaml, Files.readAllBytes(maps.resolve("TenByTen.yaml")));
+        assertArrayEquals(pgm, Files.readAllBytes(maps.resolve("TenByTen.pgm")));
     }
 
     /**

@@ -19,12 +19,27 @@ public record Footprint(List<WorldPoint> vertices) {
      * Validates and copies the vertices.
      *
      * @param vertices the component of the same name
-     * @throws IllegalArgumentException if there are fewer than 3 vertices
+     * @throws IllegalArgumentException if there are fewer than 3 vertices, a coordinate is not finite, or the
+     *                                  polygon has no area (all vertices on one line)
      */
     public Footprint {
         vertices = List.copyOf(Objects.requireNonNull(vertices, "vertices"));
         if (vertices.size() < 3) {
             throw new IllegalArgumentException("footprint must have at least 3 vertices, got " + vertices.size());
+        }
+        double twiceArea = 0;
+        for (int i = 0; i < vertices.size(); i++) {
+            WorldPoint a = vertices.get(i);
+            WorldPoint b = vertices.get((i + 1) % vertices.size());
+            if (!Double.isFinite(a.x()) || !Double.isFinite(a.y())) {
+                throw new IllegalArgumentException("footprint vertex " + i + " is not finite: (" + a.x() + ", " + a.y()
+                        + ")");
+            }
+            twiceArea += a.x() * b.y() - b.x() * a.y();
+        }
+        if (twiceArea == 0) {
+            throw new IllegalArgumentException("footprint has no area (its " + vertices.size()
+                    + " vertices lie on one line); expected a polygon round the robot's origin");
         }
     }
 
@@ -50,13 +65,20 @@ public record Footprint(List<WorldPoint> vertices) {
     /**
      * nav2's {@code padFootprint}: every vertex moves by {@code (sign0(x) pad, sign0(y) pad)}, sign0(0) = 0.
      *
-     * @param paddingMeters the padding, finite (nav2's default is 0.01)
+     * @param paddingMeters the padding, finite (nav2's default is 0.01); a negative one shrinks the footprint, by
+     *                      less than its inscribed radius
      * @return the padded footprint
-     * @throws IllegalArgumentException if the padding is not finite
+     * @throws IllegalArgumentException if the padding is not finite, or is negative and at least the inscribed
+     *                                  radius in magnitude (the footprint would turn inside out)
      */
     public Footprint padded(double paddingMeters) {
         if (!Double.isFinite(paddingMeters)) {
             throw new IllegalArgumentException("footprint padding must be finite, got " + paddingMeters);
+        }
+        if (paddingMeters < 0 && -paddingMeters >= inscribedRadius()) {
+            throw new IllegalArgumentException("footprint padding " + paddingMeters + " m would shrink the footprint "
+                    + "past its inscribed radius " + inscribedRadius() + " m; expected a padding above -"
+                    + inscribedRadius() + " m");
         }
         List<WorldPoint> v = new ArrayList<>();
         for (WorldPoint p : vertices) {

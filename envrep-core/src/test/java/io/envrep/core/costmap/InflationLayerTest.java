@@ -190,4 +190,21 @@ class InflationLayerTest {
         assertThrows(IllegalArgumentException.class, () -> Footprint.ofRadius(-0.2));
         assertThrows(IllegalArgumentException.class, () -> new Footprint(List.of(new WorldPoint(0, 0))));
     }
+
+    /** A footprint must enclose an area, and a negative padding may shrink it but not turn it inside out. */
+    @Test
+    void footprint_degenerateOrFlipped_isRefused() {
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> new Footprint(List.of(
+                new WorldPoint(1, 1), new WorldPoint(1, 1), new WorldPoint(1, 1))));
+        assertTrue(e.getMessage().startsWith("footprint has no area"), e.getMessage());
+        assertThrows(IllegalArgumentException.class, () -> new Footprint(List.of(new WorldPoint(0, 0),
+                new WorldPoint(1, 1), new WorldPoint(2, 2), new WorldPoint(-1, -1))));
+        assertThrows(IllegalArgumentException.class, () -> new Footprint(List.of(new WorldPoint(0, 0),
+                new WorldPoint(1, Double.NaN), new WorldPoint(0, 1))));
+        e = assertThrows(IllegalArgumentException.class, () -> Footprint.ofRadius(0.5).padded(-1));
+        assertTrue(e.getMessage().contains("past its inscribed radius 0.49"), e.getMessage());
+        assertThrows(IllegalArgumentException.class, () -> Footprint.ofRadius(0.5).padded(-0.5));
+        assertEquals(0.3 * Math.cos(Math.PI / 16), Footprint.ofRadius(0.3).padded(0).inscribedRadius(), 1e-12);
+        assertTrue(Footprint.ofRadius(0.5).padded(-0.1).inscribedRadius() < 0.5 * Math.cos(Math.PI / 16));
+    }
 }
