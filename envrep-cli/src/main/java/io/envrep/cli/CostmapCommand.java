@@ -107,7 +107,8 @@ final class CostmapCommand implements Callable<Integer> {
                     : m.startsWith("inscribed") ? "--inscribed-radius: " : "--inflation-radius: ") + m);
         }
         MapFiles.Loaded loaded = MapFiles.read(map, input);
-        CostGrid costs = InflationLayer.inflate(CostGrid.fromOccupancy(loaded.grid(), trackUnknown), options);
+        CostGrid costs = MapFiles.onMap(map, () -> InflationLayer.inflate(CostGrid.fromOccupancy(loaded.grid(),
+                trackUnknown), options));
         GridGeometry g = costs.geometry();
         AtomicOutputs outputs = new AtomicOutputs();
         String ext = MapFiles.extension(out);

@@ -62,8 +62,9 @@ final class InflateCommand implements Callable<Integer> {
                     + radius);
         }
         MapFiles.Loaded loaded = MapFiles.read(map, input);
-        OccupancyGrid inflated = DiscInflation.inflate(loaded.grid(), new DiscInflation.Options(radius,
-                closed ? CollisionRule.CLOSED : CollisionRule.OPEN, conservative), unknown);
+        OccupancyGrid inflated = MapFiles.onMap(map, () -> DiscInflation.inflate(loaded.grid(),
+                new DiscInflation.Options(radius, closed ? CollisionRule.CLOSED : CollisionRule.OPEN, conservative),
+                unknown));
         AtomicOutputs outputs = new AtomicOutputs();
         MapFiles.addGrid(outputs, out, OccupancyValues.of(inflated), RosMap.Mode.TRINARY, imageFormat);
         outputs.refuseOverwriting(loaded.files()).commit();

@@ -156,4 +156,16 @@ final class MapFiles {
                 requireGridOutput(out);
         }
     }
+
+    /**
+     * Runs the work done on a map, naming the map in the one-line error when the library refuses its data (an
+     * {@link IllegalArgumentException}, for example a grid too large for a kernel): exit 3.
+     */
+    static <T> T onMap(Path map, java.util.function.Supplier<T> work) {
+        try {
+            return work.get();
+        } catch (IllegalArgumentException e) {
+            throw new CliException(CliException.DATA, map + ": " + e.getMessage(), e);
+        }
+    }
 }

@@ -64,9 +64,9 @@ final class SdfCommand implements Callable<Integer> {
                     + metric);
         }
         MapFiles.Loaded loaded = MapFiles.read(map, input);
-        SignedDistanceField sdf = Threads.run(threads, pool -> SignedDistanceField.compute(loaded.grid(),
-                DistanceTransform.Options.of(metric.metric).withUnknownCells(unknown).withParallelism(pool),
-                convention));
+        SignedDistanceField sdf = MapFiles.onMap(map, () -> Threads.run(threads, pool -> SignedDistanceField.compute(
+                loaded.grid(), DistanceTransform.Options.of(metric.metric).withUnknownCells(unknown)
+                        .withParallelism(pool), convention)));
         GridGeometry g = sdf.geometry();
         AtomicOutputs outputs = new AtomicOutputs();
         switch (ext) {

@@ -273,6 +273,24 @@ class MapCommandsTest {
         assertFalse(Files.exists(dir.resolve("c.npy")));
     }
 
+    /** A map the distance kernels cannot take is refused naming the map (exit 3), by each command that needs them. */
+    @Test
+    void kernelLimits_nameTheMap() throws IOException {
+        Path wide = dir.resolve("wide.csv");
+        Files.writeString(wide, "0,".repeat(49_999) + "1\n");
+        for (List<String> args : List.of(List.of("sdf", wide.toString(), "--out", dir.resolve("w.npy").toString()),
+                List.of("inflate", wide.toString(), "--radius", "30", "--out", dir.resolve("w.npy").toString()),
+                List.of("costmap", wide.toString(), "--inflation-radius", "0.5", "--cost-scaling", "1",
+                        "--robot-radius", "0.2", "--out", dir.resolve("w.npy").toString()))) {
+            List<String> all = new java.util.ArrayList<>(args);
+            all.addAll(List.of("--resolution", "0.05"));
+            DemoCommandTest.Result r = run(all.toArray(new String[0]));
+            assertEquals(3, r.code(), args.get(0) + ": " + r.err());
+            assertTrue(r.err().startsWith("envrep: " + wide + ": grid of 1 x 50000 cells is too large"), r.err());
+            assertFalse(Files.exists(dir.resolve("w.npy")));
+        }
+    }
+
     /** An output reached through a symbolic link (or a hard link) to an input is still that input: refused. */
     @Test
     void outputs_throughLinksToAnInput_areRefused() throws IOException {
