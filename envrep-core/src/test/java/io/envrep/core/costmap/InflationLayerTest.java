@@ -142,6 +142,30 @@ class InflationLayerTest {
         assertEquals(255, out.cost(2, 4)); // cost 92 < 253: stays unknown
     }
 
+    /**
+     * inflate_around_unknown: unknown cells are sources too (nav2 seeds NO_INFORMATION with distance 0), so they and
+     * their neighbours get nav2's costs 254, 253, 252 e^-(d - R_in) (truncated); without it a lone unknown cell in
+     * free space inflates nothing and stays 255.
+     */
+    @Test
+    void inflateAroundUnknown_inflatesFromUnknownCells() {
+        byte[] c = new byte[7];
+        c[3] = (byte) 255;
+        CostGrid master = CostGrid.of(GridGeometry.of(1, 7, 1.0), c);
+        CostGrid around = InflationLayer.inflate(master, new InflationLayer.Options(3, 1.0, 1, false, true));
+        int far2 = (int) (252 * Math.exp(-1.0));
+        int far3 = (int) (252 * Math.exp(-2.0));
+        int[] expected = {far3, far2, 253, 254, 253, far2, far3};
+        for (int x = 0; x < 7; x++) {
+            assertEquals(expected[x], around.cost(0, x), "x=" + x);
+        }
+        assertEquals(92, far2);
+        CostGrid plain = InflationLayer.inflate(master, new InflationLayer.Options(3, 1.0, 1, false, false));
+        for (int x = 0; x < 7; x++) {
+            assertEquals(x == 3 ? 255 : 0, plain.cost(0, x), "x=" + x);
+        }
+    }
+
     @Test
     void cellRadius_roundsUpInDouble() {
         assertEquals(14, InflationLayer.cellRadius(0.7, 0.05));
