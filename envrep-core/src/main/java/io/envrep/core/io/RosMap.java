@@ -319,14 +319,29 @@ public final class RosMap {
         StringBuilder sb = new StringBuilder();
         sb.append("image: ").append(m.image()).append('\n');
         sb.append("mode: ").append(m.mode().name().toLowerCase(Locale.ROOT)).append('\n');
-        sb.append("resolution: ").append(m.resolution()).append('\n');
-        sb.append("origin: [").append(m.origin().x()).append(", ").append(m.origin().y()).append(", ")
-                .append(m.origin().yaw()).append("]\n");
+        sb.append("resolution: ").append(yamlFloat(m.resolution())).append('\n');
+        sb.append("origin: [").append(yamlFloat(m.origin().x())).append(", ").append(yamlFloat(m.origin().y()))
+                .append(", ").append(yamlFloat(m.origin().yaw())).append("]\n");
         sb.append("negate: ").append(m.negate() ? 1 : 0).append('\n');
-        sb.append("occupied_thresh: ").append(m.occupiedThresh()).append('\n');
-        sb.append("free_thresh: ").append(m.freeThresh()).append('\n');
+        sb.append("occupied_thresh: ").append(yamlFloat(m.occupiedThresh())).append('\n');
+        sb.append("free_thresh: ").append(yamlFloat(m.freeThresh())).append('\n');
         out.write(sb.toString());
         out.flush();
+    }
+
+    /**
+     * A finite double as a YAML float that YAML 1.1 readers (PyYAML, SnakeYAML) and yaml-cpp read back exactly:
+     * Java's shortest round-trip digits, with the exponent's sign written ({@code 1.0e+9}, not {@code 1.0E9}, which
+     * YAML 1.1 reads as a string).
+     */
+    static String yamlFloat(double v) {
+        String s = Double.toString(v);
+        int e = s.indexOf('E');
+        if (e < 0) {
+            return s;
+        }
+        String exponent = s.substring(e + 1);
+        return s.substring(0, e) + "e" + (exponent.startsWith("-") ? exponent : "+" + exponent);
     }
 
     /** How many values a scale-mode image writes as unknown: those outside 0..100. */

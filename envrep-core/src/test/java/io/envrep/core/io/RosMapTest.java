@@ -250,6 +250,30 @@ class RosMapTest {
         assertEquals(known, RosMap.read(dir.resolve("s.yaml")).values());
     }
 
+    /**
+     * Large and small origins are written as YAML 1.1 floats (PyYAML and SnakeYAML read {@code 1.0E9} as a string,
+     * {@code 1.0e+9} as a float) and read back exactly.
+     */
+    @Test
+    void writeMetadata_writesFloatsThatYaml11ReadsBackExactly() throws IOException {
+        RosMap.Metadata m = new RosMap.Metadata("m.pgm", 0.05, new Pose2D(1e9, -2.5e-7, 0.3), false, 0.65, 0.196,
+                RosMap.Mode.TRINARY);
+        java.io.StringWriter text = new java.io.StringWriter();
+        RosMap.writeMetadata(m, text);
+        assertTrue(text.toString().contains("origin: [1.0e+9, -2.5e-7, 0.3]"), text.toString());
+        java.util.Map<String, Object> parsed = new org.yaml.snakeyaml.Yaml().load(text.toString());
+        for (Object o : (java.util.List<?>) parsed.get("origin")) {
+            assertTrue(o instanceof Double, o + " is a " + o.getClass());
+        }
+        Files.writeString(dir.resolve("m.yaml"), text.toString());
+        writePgm(dir.resolve("m.pgm"), new byte[] {0}, 1, 1);
+        assertEquals(m, RosMap.read(dir.resolve("m.yaml")).metadata());
+        assertEquals("5.0e+20", RosMap.yamlFloat(5e20));
+        assertEquals("1.0e-300", RosMap.yamlFloat(1e-300));
+        assertEquals("0.05", RosMap.yamlFloat(0.05));
+        assertEquals("-0.0", RosMap.yamlFloat(-0.0));
+    }
+
     /** At exactly p == occupied_thresh nav2 (>=) says occupied and ROS 1 (>) says unknown. */
     @Test
     void read_pixelExactlyOnThreshold_differsBetweenRules() throws IOException {
