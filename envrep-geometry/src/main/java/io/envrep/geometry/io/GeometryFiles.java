@@ -1,17 +1,21 @@
 package io.envrep.geometry.io;
 
 import java.io.IOException;
+import java.io.StringReader;
 import java.io.Writer;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Locale;
 import java.util.Objects;
 import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.GeometryFactory;
+import org.locationtech.jts.geom.PrecisionModel;
 import org.locationtech.jts.geom.util.GeometryFixer;
 import org.locationtech.jts.io.ParseException;
+import org.locationtech.jts.io.WKTFileReader;
 import org.locationtech.jts.io.WKTReader;
 import org.locationtech.jts.io.WKTWriter;
 import org.locationtech.jts.io.geojson.GeoJsonReader;
@@ -50,7 +54,7 @@ public final class GeometryFiles {
         String format = wkt ? "WKT" : "GeoJSON";
         Geometry g;
         try {
-            g = wkt ? new WKTReader(new GeometryFactory()).read(text) : new GeoJsonReader(new GeometryFactory()).read(text);
+            g = wkt ? readWkt(text) : new GeoJsonReader(new GeometryFactory()).read(text);
         } catch (ParseException e) {
             throw new IllegalArgumentException(path + ": malformed " + format + ": " + e.getMessage().replace('\n', ' '));
         } catch (RuntimeException e) {
@@ -58,6 +62,19 @@ public final class GeometryFiles {
             throw new IllegalArgumentException(path + ": malformed " + format + ": " + e.getMessage());
         }
         return check(g, path.toString(), repair);
+    }
+
+    /**
+     * Every geometry of a WKT text, one or several (then as a collection), so that text after the first is neither
+     * dropped nor ignored: a second geometry is read, anything else is a parse error.
+     */
+    private static Geometry readWkt(String text) throws IOException, ParseException {
+        GeometryFactory factory = new GeometryFactory();
+        List<Geometry> all = new WKTFileReader(new StringReader(text), new WKTReader(factory)).read();
+        if (all.isEmpty()) {
+            throw new ParseException("no geometry; expected a WKT geometry such as POLYGON ((...))");
+        }
+        return all.size() == 1 ? all.get(0) : factory.buildGeometry(all);
     }
 
     /**
@@ -108,9 +125,18 @@ public final class GeometryFiles {
     public static void write(Geometry g, String name, Writer out) throws IOException {
         String n = name.toLowerCase(Locale.ROOT);
         if (n.endsWith(".wkt")) {
-            out.write(new WKTWriter(2).write(g));
+            // a precision model this fine makes the writer print each ordinate's shortest round-trip digits, so a
+            // read gives the same doubles back (the default, 16 significant digits, moves about 1 in 2 and can turn a
+            // valid outline invalid)
+            WKTWriter w = new WKTWriter(2);
+            w.setPrecisionModel(new PrecisionModel(1e300));
+            out.write(w.write(g));
         } else if (n.endsWith(".geojson") || n.endsWith(".json")) {
-            out.write(new GeoJsonWriter().write(g));
+            // RFC 7946: no "crs" member, exterior rings counterclockwise
+            GeoJsonWriter w = new GeoJsonWriter();
+            w.setEncodeCRS(false);
+            w.setForceCCW(true);
+            out.write(w.write(g));
         } else {
             throw new IllegalArgumentException(name + ": unknown geometry format; expected .wkt or .geojson");
         }

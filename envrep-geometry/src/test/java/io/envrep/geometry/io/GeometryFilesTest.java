@@ -62,4 +62,53 @@ class GeometryFilesTest {
         Files.writeString(other, "x");
         assertThrows(IllegalArgumentException.class, () -> GeometryFiles.read(other, false));
     }
+
+    /** Several geometries in one WKT file are all read; text after a geometry that is not one is refused. */
+    @Test
+    void wkt_everyGeometryIsRead_andTrailingTextIsRefused() throws IOException {
+        Path two = dir.resolve("two.wkt");
+        Files.writeString(two, "POLYGON ((0 0, 1 0, 1 1, 0 1, 0 0))\nPOLYGON ((3 3, 4 3, 4 4, 3 4, 3 3))\n");
+        Geometry g = GeometryFiles.read(two, false);
+        assertEquals(2, g.getNumGeometries());
+        assertEquals(2.0, g.getArea(), 0);
+        Path trailing = dir.resolve("trailing.wkt");
+        Files.writeString(trailing, "POLYGON ((0 0, 1 0, 1 1, 0 1, 0 0)) garbage");
+        assertTrue(assertThrows(IllegalArgumentException.class, () -> GeometryFiles.read(trailing, false))
+                .getMessage().startsWith(trailing + ": malformed WKT: "));
+        Path blank = dir.resolve("blank.wkt");
+        Files.writeString(blank, "  \n");
+        assertTrue(assertThrows(IllegalArgumentException.class, () -> GeometryFiles.read(blank, false))
+                .getMessage().contains("no geometry"));
+    }
+
+    /**
+     * WKT keeps every double (seeded random coordinates over 30 orders of magnitude, as a rotation of a map's
+     * outline produces them); GeoJSON follows RFC 7946: no "crs" member, exterior rings counterclockwise and holes
+     * clockwise.
+     */
+    @Test
+    void write_wktKeepsEveryDouble_andGeoJsonFollowsRfc7946() throws Exception {
+        java.util.Random random = new java.util.Random(7);
+        org.locationtech.jts.geom.Coordinate[] cs = new org.locationtech.jts.geom.Coordinate[2000];
+        for (int i = 0; i < cs.length; i++) {
+            cs[i] = new org.locationtech.jts.geom.Coordinate((random.nextDouble() - 0.5) * Math.pow(10,
+                    random.nextInt(30) - 18), 1e9 + random.nextDouble());
+        }
+        Geometry line = new org.locationtech.jts.geom.GeometryFactory().createLineString(cs);
+        StringWriter wkt = new StringWriter();
+        GeometryFiles.write(line, "l.wkt", wkt);
+        Files.writeString(dir.resolve("l.wkt"), wkt.toString());
+        assertTrue(GeometryFiles.read(dir.resolve("l.wkt"), false).equalsExact(line));
+        Geometry square = GeometryFiles.check(new org.locationtech.jts.io.WKTReader().read(
+                "POLYGON ((0 0, 0 4, 4 4, 4 0, 0 0), (1 1, 2 1, 2 2, 1 2, 1 1))"), "square", false);
+        StringWriter json = new StringWriter();
+        GeometryFiles.write(square, "s.geojson", json);
+        assertTrue(!json.toString().contains("crs"), json.toString());
+        Files.writeString(dir.resolve("s.geojson"), json.toString());
+        org.locationtech.jts.geom.Polygon back = (org.locationtech.jts.geom.Polygon) GeometryFiles.read(
+                dir.resolve("s.geojson"), false);
+        assertTrue(org.locationtech.jts.algorithm.Orientation.isCCW(back.getExteriorRing().getCoordinates()));
+        assertTrue(!org.locationtech.jts.algorithm.Orientation.isCCW(back.getInteriorRingN(0).getCoordinates()));
+        assertTrue(back.equalsTopo(square));
+    }
 }
