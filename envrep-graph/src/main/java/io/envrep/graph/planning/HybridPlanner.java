@@ -842,8 +842,30 @@ public final class HybridPlanner {
             return false;
         }
         boolean[] clear = {true};
-        RayTracer.traverseClosed(a[0], a[1], b[0], b[1], (row, col) -> clear[0] = free[row * cols + col] == 0);
+        segmentCells(a, b, (row, col) -> clear[0] = free[row * cols + col] == 0);
         return clear[0];
+    }
+
+    /**
+     * The cells a segment in grid units passes through as closed squares ({@link RayTracer#traverseClosed}), and,
+     * where it steps diagonally through a grid corner between two obstacle cells of the map, those two cells: a
+     * segment may not slip through a wall one cell thick along a diagonal, whose cells meet only at corners (grid
+     * A* does not cut such corners either). Stops when the visitor returns false.
+     */
+    private void segmentCells(double[] a, double[] b, RayTracer.CellVisitor visitor) {
+        int[] last = {Integer.MIN_VALUE, 0};
+        RayTracer.traverseClosed(a[0], a[1], b[0], b[1], (row, col) -> {
+            int lastRow = last[0];
+            int lastCol = last[1];
+            last[0] = row;
+            last[1] = col;
+            if (lastRow != Integer.MIN_VALUE && lastRow != row && lastCol != col
+                    && distances.distanceMeters(lastRow, col) == 0 && distances.distanceMeters(row, lastCol) == 0
+                    && (!visitor.visit(lastRow, col) || !visitor.visit(row, lastCol))) {
+                return false;
+            }
+            return visitor.visit(row, col);
+        });
     }
 
     private boolean isFree(List<WorldPoint> polyline) {
@@ -861,7 +883,7 @@ public final class HybridPlanner {
         double[] a = grid(p[0], p[1]);
         double[] b = grid(q[0], q[1]);
         double[] least = {Double.POSITIVE_INFINITY};
-        RayTracer.traverseClosed(a[0], a[1], b[0], b[1], (row, col) -> {
+        segmentCells(a, b, (row, col) -> {
             least[0] = Math.min(least[0], distances.distanceMeters(row, col));
             return true;
         });

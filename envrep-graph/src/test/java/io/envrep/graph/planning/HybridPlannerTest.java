@@ -17,6 +17,8 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Random;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
 
 class HybridPlannerTest {
 
@@ -134,6 +136,31 @@ class HybridPlannerTest {
                 () -> planner.plan(new WorldPoint(1.9, 1.9), new WorldPoint(5, 1))).getMessage());
         assertThrows(IllegalArgumentException.class, () -> planner.plan(new WorldPoint(Double.NaN, 1),
                 new WorldPoint(1, 1)));
+    }
+
+    /**
+     * A wall one cell thick along a diagonal (cells that meet only at corners) separates the map: no mode finds a
+     * path through a corner between two of its cells, whatever the robot's radius (0 included), as grid A*, which
+     * does not cut corners.
+     */
+    @ParameterizedTest
+    @ValueSource(doubles = {0.0, 0.01, 0.014})
+    void diagonalWallOneCellThick_isNotCrossedAtACorner(double radius) {
+        OccupancyGrid.Builder b = OccupancyGrid.builder(GridGeometry.of(10, 10, RES)).fill(CellState.FREE);
+        for (int i = 0; i < 10; i++) {
+            b.set(i, i, CellState.OCCUPIED);
+        }
+        OccupancyGrid grid = b.build();
+        HybridPlanner planner = HybridPlanner.of(grid, VoronoiRoadmap.build(grid,
+                VoronoiRoadmap.Options.ofRadius(radius)), 0.5);
+        for (HybridPlanner.Mode mode : HybridPlanner.Mode.values()) {
+            PlannedPath p = planner.plan(new WorldPoint(0.1, 0.4), new WorldPoint(0.4, 0.1), mode);
+            assertFalse(p.found(), mode + " at radius " + radius + ": " + p.points());
+        }
+        // beside the wall, the straight segment between two free cells is still taken
+        PlannedPath along = planner.plan(new WorldPoint(0.125, 0.325), new WorldPoint(0.325, 0.475));
+        assertTrue(along.found());
+        assertEquals(2, along.points().size());
     }
 
     @Test
