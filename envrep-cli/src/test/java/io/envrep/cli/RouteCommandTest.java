@@ -24,7 +24,7 @@ class RouteCommandTest {
             + "{\"type\": \"Feature\", \"properties\": {\"id\": 3, \"startid\": 0, \"endid\": 1}, "
             + "\"geometry\": {\"type\": \"MultiLineString\", \"coordinates\": [[[0.0, 0.0], [3.0, 4.0]]]}},"
             + "{\"type\": \"Feature\", \"properties\": {\"id\": 4, \"startid\": 1, \"endid\": 2, "
-            + "\"cost\": 2.5}, \"geometry\": {\"type\": \"MultiLineString\", \"coordinates\": "
+            + "\"cost\": 2.5, \"overridable\": false}, \"geometry\": {\"type\": \"MultiLineString\", \"coordinates\": "
             + "[[[3.0, 4.0], [6.0, 0.0]]]}}]}";
 
     @TempDir

@@ -21,8 +21,12 @@ import org.jgrapht.Graph;
 /**
  * nav2_route's graph files (nav2_route/graphs/*.geojson): a GeoJSON FeatureCollection whose Point features are
  * places (property {@code id}, an integer; coordinates {@code [x, y]}) and whose MultiLineString features are
- * DIRECTED connections (properties {@code startid}, {@code endid}, optional {@code cost}; a missing cost is the
- * Euclidean length between the two places, nav2's DistanceScorer). A connection's line coordinates become its
+ * DIRECTED connections (properties {@code startid}, {@code endid}, optional {@code cost} and {@code overridable}).
+ * Costs as nav2_route with its default scorers: a connection that is overridable (nav2's default) costs the
+ * Euclidean length between its two places (DistanceScorer), whatever its {@code cost}; one with
+ * {@code "overridable": false} costs its {@code cost}, which must then be given and positive (nav2 refuses the
+ * graph otherwise). envrep writes its own costs (a roadmap connection's path length) as not overridable, so that
+ * nav2 uses them too. A connection's line coordinates become its
  * polyline (nav2's own files have two points per line; envrep's roadmaps write the whole path). envrep adds an
  * optional {@code clearance} property in metres to places and connections (left out when unknown or infinite,
  * JSON has no infinity); other properties are ignored.
@@ -101,7 +105,21 @@ public final class Nav2RouteGeoJson {
                 throw new IllegalArgumentException(source + ": feature " + i + ": property 'cost' must be a number, got "
                         + costNode);
             }
-            double cost = costNode != null ? costNode.asDouble() : Math.hypot(a.x() - c.x(), a.y() - c.y());
+            JsonNode overridableNode = props.get("overridable");
+            if (overridableNode != null && !overridableNode.isBoolean()) {
+                throw new IllegalArgumentException(source + ": feature " + i + ": property 'overridable' must be true "
+                        + "or false, got " + overridableNode);
+            }
+            double cost;
+            if (overridableNode == null || overridableNode.asBoolean()) {
+                cost = Math.hypot(a.x() - c.x(), a.y() - c.y());
+            } else if (costNode == null || !(costNode.asDouble() > 0)) {
+                throw new IllegalArgumentException(source + ": feature " + i + ": connection " + from + " -> " + to
+                        + " is not overridable, so it needs a cost > 0 (as nav2_route), got "
+                        + (costNode == null ? "none" : costNode.asText()));
+            } else {
+                cost = costNode.asDouble();
+            }
             List<WorldPoint> line = polyline(edges.get(k).path("geometry"), source, i);
             double clearance = optionalNumber(props, "clearance", source, i);
             try {
@@ -201,6 +219,7 @@ public final class Nav2RouteGeoJson {
         props.put("startid", s.id());
         props.put("endid", t.id());
         props.put("cost", c.weight());
+        props.put("overridable", false);
         if (Double.isFinite(c.clearanceMeters())) {
             props.put("clearance", c.clearanceMeters());
         }

@@ -15,7 +15,10 @@ import org.junit.jupiter.api.Test;
 
 class Nav2RouteGeoJsonTest {
 
-    /** A graph in nav2_route's shape: nodes with id and frame, directed edges with startid / endid, one cost. */
+    /**
+     * A graph in nav2_route's shape: nodes with id and frame, directed edges with startid / endid, one with a cost
+     * that is not overridable.
+     */
     static final String GRAPH = "{\"type\": \"FeatureCollection\", \"features\": ["
             + "{\"type\": \"Feature\", \"properties\": {\"id\": 0, \"frame\": \"map\"}, \"geometry\": {\"type\": "
             + "\"Point\", \"coordinates\": [0.0, 0.0]}},"
@@ -25,7 +28,8 @@ class Nav2RouteGeoJsonTest {
             + "\"Point\", \"coordinates\": [6.0, 0.0]}},"
             + "{\"type\": \"Feature\", \"properties\": {\"id\": 3, \"startid\": 0, \"endid\": 1}, \"geometry\": "
             + "{\"type\": \"MultiLineString\", \"coordinates\": [[[0.0, 0.0], [3.0, 4.0]]]}},"
-            + "{\"type\": \"Feature\", \"properties\": {\"id\": 4, \"startid\": 1, \"endid\": 2, \"cost\": 2.5}, "
+            + "{\"type\": \"Feature\", \"properties\": {\"id\": 4, \"startid\": 1, \"endid\": 2, \"cost\": 2.5, "
+            + "\"overridable\": false}, "
             + "\"geometry\": {\"type\": \"MultiLineString\", \"coordinates\": [[[3.0, 4.0], [6.0, 0.0]]]}}]}";
 
     @Test
@@ -39,6 +43,28 @@ class Nav2RouteGeoJsonTest {
         assertEquals(7.5, back.route(0, 2).cost(), 1e-12);
         assertFalse(back.route(2, 0).found());
         assertEquals(3, back.places().size());
+    }
+
+    /**
+     * nav2_route's costs: an overridable connection (the default) costs its length whatever its file cost (nav2's
+     * sample_graph.geojson has cost 0.0 on overridable edges); one that is not overridable needs a cost > 0.
+     */
+    @Test
+    void read_costs_followNav2sOverridableRule() throws IOException {
+        TopologicalMap ignored = Nav2RouteGeoJson.read(new StringReader(GRAPH.replace(", \"overridable\": false", "")),
+                "g.geojson");
+        assertEquals(10.0, ignored.route(0, 2).cost(), 1e-12);
+        TopologicalMap zero = Nav2RouteGeoJson.read(new StringReader(GRAPH.replace("\"cost\": 2.5, \"overridable\": "
+                + "false", "\"cost\": 0.0, \"overridable\": true")), "g.geojson");
+        assertEquals(10.0, zero.route(0, 2).cost(), 1e-12);
+        IllegalArgumentException none = assertThrows(IllegalArgumentException.class, () -> Nav2RouteGeoJson.read(
+                new StringReader(GRAPH.replace("\"cost\": 2.5, ", "")), "g.geojson"));
+        assertEquals("g.geojson: feature 4: connection 1 -> 2 is not overridable, so it needs a cost > 0 (as "
+                + "nav2_route), got none", none.getMessage());
+        assertThrows(IllegalArgumentException.class, () -> Nav2RouteGeoJson.read(new StringReader(GRAPH.replace(
+                "\"cost\": 2.5", "\"cost\": 0")), "g.geojson"));
+        assertThrows(IllegalArgumentException.class, () -> Nav2RouteGeoJson.read(new StringReader(GRAPH.replace(
+                "\"overridable\": false", "\"overridable\": \"no\"")), "g.geojson"));
     }
 
     @Test
@@ -64,7 +90,7 @@ class Nav2RouteGeoJsonTest {
                 noId.getMessage());
         IllegalArgumentException negative = assertThrows(IllegalArgumentException.class, () -> Nav2RouteGeoJson.read(
                 new StringReader(GRAPH.replace("\"cost\": 2.5", "\"cost\": -1")), "g.geojson"));
-        assertTrue(negative.getMessage().contains("connection weight must be finite and >= 0"), negative.getMessage());
+        assertTrue(negative.getMessage().contains("is not overridable, so it needs a cost > 0"), negative.getMessage());
         IllegalArgumentException textCost = assertThrows(IllegalArgumentException.class, () -> Nav2RouteGeoJson.read(
                 new StringReader(GRAPH.replace("\"cost\": 2.5", "\"cost\": \"cheap\"")), "g.geojson"));
         assertTrue(textCost.getMessage().contains("property 'cost' must be a number"), textCost.getMessage());
