@@ -49,6 +49,10 @@ final class AtomicOutputs {
      */
     List<Path> commit() {
         for (Path target : outputs.keySet()) {
+            if (Files.isDirectory(target)) {
+                throw new CliException(CliException.USAGE, target + ": is a folder; expected the path of a file to "
+                        + "write");
+            }
             Path parent = target.toAbsolutePath().getParent();
             if (parent != null && !Files.isDirectory(parent)) {
                 prepareFolder(parent, target.toString());

@@ -291,6 +291,23 @@ class MapCommandsTest {
         }
     }
 
+    /** An output path that is a folder is refused before anything is written (no file is left beside it). */
+    @Test
+    void outputs_thatAreFolders_areRefused() throws IOException {
+        Path folder = Files.createDirectory(dir.resolve("out.npy"));
+        long before;
+        try (Stream<Path> files = Files.list(dir)) {
+            before = files.count();
+        }
+        DemoCommandTest.Result r = run("convert", TEN.toString(), folder.toString());
+        assertEquals(2, r.code(), r.err());
+        assertEquals("envrep: " + folder + ": is a folder; expected the path of a file to write\n", r.err());
+        try (Stream<Path> files = Files.list(dir)) {
+            assertEquals(before, files.count());
+        }
+        assertTrue(Files.isDirectory(folder));
+    }
+
     /** An output reached through a symbolic link (or a hard link) to an input is still that input: refused. */
     @Test
     void outputs_throughLinksToAnInput_areRefused() throws IOException {
