@@ -1,5 +1,6 @@
 package io.envrep.cli;
 
+import io.envrep.core.grid.CellState;
 import io.envrep.core.grid.GridGeometry;
 import io.envrep.core.grid.OccupancyGrid;
 import io.envrep.core.grid.OccupancyValues;
@@ -71,7 +72,8 @@ final class RasterizeCommand implements Callable<Integer> {
         MapFiles.requireGridOutput(out);
         Geometry g;
         try {
-            g = GeometryFiles.read(geometry, repair);
+            // with --bounds an empty geometry (what an all-free map vectorises to) is an all-free map
+            g = GeometryFiles.read(geometry, repair, b != null);
         } catch (NoSuchFileException e) {
             throw new CliException(CliException.FAILED, geometry + ": no such file");
         } catch (IOException e) {
@@ -80,7 +82,7 @@ final class RasterizeCommand implements Callable<Integer> {
         Envelope env = g.getEnvelopeInternal();
         if (b == null) {
             b = new double[] {env.getMinX(), env.getMinY(), env.getMaxX(), env.getMaxY()};
-        } else if (!contains(b, env)) {
+        } else if (!env.isNull() && !contains(b, env)) {
             throw new CliException(CliException.DATA, geometry + ": the geometry's envelope " + env
                     + " is not inside --bounds " + bounds);
         }
@@ -94,8 +96,8 @@ final class RasterizeCommand implements Callable<Integer> {
         int cols = (int) Math.max(1, colsExact);
         int rows = (int) Math.max(1, rowsExact);
         GridGeometry frame = new GridGeometry(rows, cols, resolution, Pose2D.ofPosition(b[0], b[1]));
-        OccupancyGrid grid = PolygonRasterizer.of(new PolygonRasterizer.Options(rule, CenterArithmetic.STANDARD))
-                .apply(g, frame);
+        OccupancyGrid grid = g.isEmpty() ? OccupancyGrid.builder(frame).fill(CellState.FREE).build()
+                : PolygonRasterizer.of(new PolygonRasterizer.Options(rule, CenterArithmetic.STANDARD)).apply(g, frame);
         AtomicOutputs outputs = new AtomicOutputs();
         MapFiles.addGrid(outputs, out, OccupancyValues.of(grid), RosMap.Mode.TRINARY, imageFormat);
         outputs.refuseOverwriting(List.of(geometry)).commit();

@@ -78,6 +78,29 @@ class RasterizeCommandTest {
                 .code());
     }
 
+    /**
+     * An all-free map vectorises to an empty geometry, which rasterises back over --bounds to the all-free map;
+     * without bounds an empty geometry has no extent and is refused.
+     */
+    @Test
+    void vectorizeThenRasterize_allFreeMap_givesItBack() throws IOException {
+        Path csv = dir.resolve("free.csv");
+        Files.writeString(csv, "0,0,0\n0,0,0\n");
+        Path wkt = dir.resolve("free.wkt");
+        DemoCommandTest.Result v = DemoCommandTest.run("vectorize", csv.toString(), "--resolution", "0.5", "--out",
+                wkt.toString());
+        assertEquals(0, v.code(), v.err());
+        Path back = dir.resolve("back.csv");
+        DemoCommandTest.Result r = DemoCommandTest.run("rasterize", wkt.toString(), "--resolution", "0.5", "--bounds",
+                "0,0,1.5,1", "--out", back.toString());
+        assertEquals(0, r.code(), r.err());
+        assertEquals(Files.readString(csv), Files.readString(back));
+        DemoCommandTest.Result none = DemoCommandTest.run("rasterize", wkt.toString(), "--resolution", "0.5",
+                "--out", dir.resolve("none.csv").toString());
+        assertEquals(3, none.code());
+        assertTrue(none.err().contains("the geometry is empty"), none.err());
+    }
+
     @Test
     void rasterize_badInput_exitsWithOneLineAndWritesNothing() throws IOException {
         Path bow = dir.resolve("bow.wkt");

@@ -45,6 +45,21 @@ public final class GeometryFiles {
      *                                  coordinate, or is invalid (and not repaired); the message names the file
      */
     public static Geometry read(Path path, boolean repair) throws IOException {
+        return read(path, repair, false);
+    }
+
+    /**
+     * Reads a geometry file, as {@link #read(Path, boolean)}, optionally taking an empty geometry (for example
+     * {@code POLYGON EMPTY}, what an all-free map vectorises to).
+     *
+     * @param path         the file ({@code .wkt}, {@code .geojson} or {@code .json})
+     * @param repair       whether to repair an invalid geometry with JTS GeometryFixer instead of refusing it
+     * @param emptyAllowed whether an empty geometry is returned instead of refused
+     * @return the geometry
+     * @throws IOException              if the file cannot be read
+     * @throws IllegalArgumentException as {@link #read(Path, boolean)}
+     */
+    public static Geometry read(Path path, boolean repair, boolean emptyAllowed) throws IOException {
         String text = Files.readString(path, StandardCharsets.UTF_8);
         String name = path.getFileName().toString().toLowerCase(Locale.ROOT);
         boolean wkt = name.endsWith(".wkt");
@@ -61,7 +76,7 @@ public final class GeometryFiles {
             // the readers throw illegal-argument, class-cast and similar exceptions on text of the wrong shape
             throw new IllegalArgumentException(path + ": malformed " + format + ": " + e.getMessage());
         }
-        return check(g, path.toString(), repair);
+        return emptyAllowed && g.isEmpty() ? g : check(g, path.toString(), repair);
     }
 
     /**
