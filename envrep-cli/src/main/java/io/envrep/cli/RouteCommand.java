@@ -123,7 +123,15 @@ final class RouteCommand implements Callable<Integer> {
                 throw new CliException(CliException.DATA, input + ": " + e.getMessage());
             }
         }
-        Route route = map.route(fromId, toId, algorithm);
+        Route route;
+        try {
+            route = map.route(fromId, toId, algorithm);
+        } catch (IllegalStateException e) {
+            // the algorithm cannot answer exactly on this graph (A* with an inadmissible heuristic): the graph does
+            // not suit the option, which is a data error, not "no route"
+            throw new CliException(CliException.DATA, input + ": --algorithm " + algorithm.name().toLowerCase(
+                    java.util.Locale.ROOT) + ": " + e.getMessage().replace("DIJKSTRA", "--algorithm dijkstra"), e);
+        }
         if (!route.found()) {
             throw new CliException(CliException.FAILED, input + ": no route from " + fromId + " to " + toId);
         }

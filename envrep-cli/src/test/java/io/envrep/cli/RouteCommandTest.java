@@ -46,6 +46,12 @@ class RouteCommandTest {
         assertEquals(3, unknown.code());
         assertTrue(unknown.err().contains("place id 42 is not in this map"), unknown.err());
         assertEquals(2, DemoCommandTest.run("route", g.toString(), "--from", "x", "--to", "1").code());
+        // edge 1 -> 2 costs 2.5 over 5 m: A*'s straight-line heuristic is not admissible, a data error (not exit 1)
+        DemoCommandTest.Result astar = DemoCommandTest.run("route", g.toString(), "--from", "0", "--to", "2",
+                "--algorithm", "a_star");
+        assertEquals(3, astar.code(), astar.err());
+        assertTrue(astar.err().startsWith("envrep: " + g + ": --algorithm a_star: A* needs"), astar.err());
+        assertTrue(astar.err().contains("use --algorithm dijkstra"), astar.err());
     }
 
     static final String SANDBOX = "../testdata/maps/tb3_sandbox/tb3_sandbox.yaml";
