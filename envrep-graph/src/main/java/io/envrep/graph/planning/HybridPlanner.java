@@ -337,7 +337,10 @@ public final class HybridPlanner {
         Endpoint s = repair(start, "start");
         Endpoint t = repair(goal, "goal");
         List<double[]> path;
-        if (mode == Mode.GRID) {
+        if (s.x == t.x && s.y == t.y) {
+            // already there, in every mode (the roadmap would otherwise go out to its nearest connection and back)
+            path = List.of(new double[] {s.x, s.y}, new double[] {t.x, t.y});
+        } else if (mode == Mode.GRID) {
             path = gridPath(s, t);
         } else if (mode == Mode.HYBRID && segmentFree(s.x, s.y, t.x, t.y)) {
             path = List.of(new double[] {s.x, s.y}, new double[] {t.x, t.y});

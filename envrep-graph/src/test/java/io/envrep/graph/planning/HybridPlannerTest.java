@@ -163,6 +163,20 @@ class HybridPlannerTest {
         assertEquals(2, along.points().size());
     }
 
+    /** Start and goal at one point: a path of length 0 in every mode (the roadmap mode made a detour). */
+    @Test
+    void startIsGoal_givesAPathOfLengthZero_inEveryMode() {
+        OccupancyGrid grid = OccupancyGrid.builder(GridGeometry.of(40, 40, RES)).fill(CellState.FREE)
+                .fillRectangle(new Cell(10, 10), new Cell(20, 20), CellState.OCCUPIED).build();
+        HybridPlanner planner = HybridPlanner.of(grid, VoronoiRoadmap.build(grid,
+                VoronoiRoadmap.Options.ofRadius(0.1)), 0.5);
+        for (HybridPlanner.Mode mode : HybridPlanner.Mode.values()) {
+            PlannedPath p = planner.plan(new WorldPoint(0.3, 1.7), new WorldPoint(0.3, 1.7), mode);
+            assertTrue(p.found(), mode.toString());
+            assertEquals(0.0, p.lengthMeters(), mode.toString());
+        }
+    }
+
     @Test
     void separatedRegions_giveAnExplicitNoRoute() {
         OccupancyGrid grid = OccupancyGrid.builder(GridGeometry.of(30, 60, RES)).fill(CellState.FREE)
