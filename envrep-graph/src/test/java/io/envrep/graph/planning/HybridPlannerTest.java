@@ -118,8 +118,7 @@ class HybridPlannerTest {
 
     @Test
     void startInAnObstacle_isRepairedAndReported() {
-        OccupancyGrid grid = OccupancyGrid.builder(GridGeometry.of(40, 40, RES)).fill(CellState.FREE)
-                .fillRectangle(new Cell(10, 10), new Cell(20, 20), CellState.OCCUPIED).build();
+        OccupancyGrid grid = blockMap();
         HybridPlanner planner = HybridPlanner.of(grid, VoronoiRoadmap.build(grid,
                 VoronoiRoadmap.Options.ofRadius(0.1)), 0.5);
         // (0.75, 0.75) is the centre of cell (15, 15), inside the block; the nearest free cell is 9 cells away
@@ -163,11 +162,16 @@ class HybridPlannerTest {
         assertEquals(2, along.points().size());
     }
 
+    /** A 2 m square map with a block of 11 x 11 cells in it. */
+    private static OccupancyGrid blockMap() {
+        return OccupancyGrid.builder(GridGeometry.of(40, 40, RES)).fill(CellState.FREE)
+                .fillRectangle(new Cell(10, 10), new Cell(20, 20), CellState.OCCUPIED).build();
+    }
+
     /** Start and goal at one point: a path of length 0 in every mode (the roadmap mode made a detour). */
     @Test
     void startIsGoal_givesAPathOfLengthZero_inEveryMode() {
-        OccupancyGrid grid = OccupancyGrid.builder(GridGeometry.of(40, 40, RES)).fill(CellState.FREE)
-                .fillRectangle(new Cell(10, 10), new Cell(20, 20), CellState.OCCUPIED).build();
+        OccupancyGrid grid = blockMap();
         HybridPlanner planner = HybridPlanner.of(grid, VoronoiRoadmap.build(grid,
                 VoronoiRoadmap.Options.ofRadius(0.1)), 0.5);
         for (HybridPlanner.Mode mode : HybridPlanner.Mode.values()) {
