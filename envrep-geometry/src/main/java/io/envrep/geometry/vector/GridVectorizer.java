@@ -1,6 +1,5 @@
 package io.envrep.geometry.vector;
 
-import io.envrep.core.grid.CellState;
 import io.envrep.core.grid.GridGeometry;
 import io.envrep.core.grid.OccupancyGrid;
 import io.envrep.core.grid.WorldPoint;
@@ -9,22 +8,30 @@ import java.util.List;
 import java.util.Objects;
 import org.locationtech.jts.algorithm.Orientation;
 import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.CoordinateSequence;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.GeometryFactory;
 import org.locationtech.jts.geom.LineSegment;
 import org.locationtech.jts.geom.LineString;
 import org.locationtech.jts.geom.MultiLineString;
 import org.locationtech.jts.geom.Polygon;
-import org.locationtech.jts.operation.union.CascadedPolygonUnion;
+import org.locationtech.jts.geom.util.GeometryTransformer;
+import org.locationtech.jts.operation.polygonize.Polygonizer;
 import org.locationtech.jts.simplify.TopologyPreservingSimplifier;
 
 /**
- * Turns the occupied cells of a grid into JTS polygons with holes: each row's runs of occupied cells become
- * rectangles (in world coordinates, the origin's yaw honoured), and their union (JTS CascadedPolygonUnion) is the
- * exact outline of the occupied area. Without simplification the CENTER rasterisation of the result reproduces the
- * occupied cells exactly (a cell centre is never on the outline). With a tolerance the outline is simplified by JTS
- * TopologyPreservingSimplifier (no self-intersections, holes kept), trading exactness for fewer vertices.
- * O(cells) to find the runs plus the union's O(n log n) in the number of runs.
+ * Turns the occupied cells of a grid into JTS polygons with holes: the cell edges between occupied and other
+ * cells, as maximal straight lines in cell units (integers, so exact), are polygonised (JTS Polygonizer), and the
+ * faces are then put into world coordinates (the origin's yaw honoured; a corner shared by two rings is the same
+ * point in both, so validity survives the rounding). Without simplification the CENTER rasterisation of the result
+ * reproduces the occupied cells exactly (a cell centre is never on the outline). With a tolerance the outline is
+ * simplified by JTS TopologyPreservingSimplifier (no self-intersections, holes kept), trading exactness for fewer
+ * vertices. O(cells) to find the lines plus the polygoniser's O(n log n) in their number.
+ *
+ * <p>DESIGN NOTE: this replaced the union (JTS CascadedPolygonUnion) of one world-coordinate rectangle per row run:
+ * on a 100 x 100 map of random cells (732 parts) 0.43-0.87 s against 2.2-4.8 s, on 300 x 300 (11 528 parts)
+ * 1.4-8.5 s against 16-34 s (three calls each in one JVM, the first ones cold), and the rotated rectangles' union
+ * had produced invalid outlines at large coordinates.
  *
  * <p>The same outline is also offered as a segment set, for a {@link io.envrep.geometry.segment.GeometricMap} (seed
  * section 4: a map of line segments): {@link #boundaries} gives every ring of the (simplified) polygons, shells and
@@ -64,30 +71,86 @@ public final class GridVectorizer {
         }
         GeometryFactory f = new GeometryFactory();
         GridGeometry g = grid.geometry();
+        List<LineString> edges = boundaryLines(grid, f);
+        if (edges.isEmpty()) {
+            return f.createPolygon();
+        }
+        // the faces of the boundary linework alternate occupied and free from the outside in, and the outermost
+        // are occupied (the unbounded face is free): the polygonal extraction keeps exactly the occupied ones
+        Polygonizer faces = new Polygonizer(true);
+        faces.add(edges);
+        // the polygoniser's order of rings and of their start points varies from run to run; the simplifier's
+        // result depends on them, so fix them (JTS's normal form)
+        Geometry cells = faces.getGeometry();
+        cells.normalize();
         double res = g.resolution();
-        byte[] codes = grid.codesView();
-        byte occupied = (byte) CellState.OCCUPIED.code();
-        List<Geometry> runs = new ArrayList<>();
-        for (int r = 0; r < g.rows(); r++) {
-            int offset = r * g.cols();
+        Geometry outline = new GeometryTransformer() {
+            @Override
+            protected CoordinateSequence transformCoordinates(CoordinateSequence cells, Geometry parent) {
+                Coordinate[] world = new Coordinate[cells.size()];
+                for (int i = 0; i < world.length; i++) {
+                    world[i] = corner(g, cells.getX(i) * res, cells.getY(i) * res);
+                }
+                return factory.getCoordinateSequenceFactory().create(world);
+            }
+        }.transform(cells);
+        return toleranceMeters == 0 ? outline : TopologyPreservingSimplifier.simplify(outline, toleranceMeters);
+    }
+
+    /**
+     * The boundary between occupied and other cells as maximal straight lines on the cell edges, in cell units
+     * (x = column, y = row), broken where four boundary edges meet (two occupied cells touching at a corner), so
+     * that the lines meet only at their ends (noded, as the polygonizer needs).
+     */
+    private static List<LineString> boundaryLines(OccupancyGrid grid, GeometryFactory f) {
+        int rows = grid.geometry().rows();
+        int cols = grid.geometry().cols();
+        List<LineString> lines = new ArrayList<>();
+        for (int r = 0; r <= rows; r++) {
+            // the edges on y = r, between rows r - 1 and r; a vertex (c, r) with boundary edges above and below
+            // it as well is a pinch
             int c = 0;
-            while (c < g.cols()) {
-                if (codes[offset + c] != occupied) {
+            while (c < cols) {
+                if (occupied(grid, r - 1, c) == occupied(grid, r, c)) {
                     c++;
                     continue;
                 }
-                int start = c;
-                while (c < g.cols() && codes[offset + c] == occupied) {
+                int start = c++;
+                while (c < cols && occupied(grid, r - 1, c) != occupied(grid, r, c)
+                        && !(occupied(grid, r - 1, c - 1) != occupied(grid, r - 1, c)
+                        && occupied(grid, r, c - 1) != occupied(grid, r, c))) {
                     c++;
                 }
-                runs.add(rectangle(f, g, start * res, r * res, c * res, (r + 1) * res));
+                lines.add(line(f, start, r, c, r));
             }
         }
-        if (runs.isEmpty()) {
-            return f.createPolygon();
+        for (int c = 0; c <= cols; c++) {
+            int r = 0;
+            while (r < rows) {
+                if (occupied(grid, r, c - 1) == occupied(grid, r, c)) {
+                    r++;
+                    continue;
+                }
+                int start = r++;
+                while (r < rows && occupied(grid, r, c - 1) != occupied(grid, r, c)
+                        && !(occupied(grid, r - 1, c - 1) != occupied(grid, r, c - 1)
+                        && occupied(grid, r - 1, c) != occupied(grid, r, c))) {
+                    r++;
+                }
+                lines.add(line(f, c, start, c, r));
+            }
         }
-        Geometry union = CascadedPolygonUnion.union(runs);
-        return toleranceMeters == 0 ? union : TopologyPreservingSimplifier.simplify(union, toleranceMeters);
+        return lines;
+    }
+
+    /** Whether a cell is occupied; cells outside the grid are not. */
+    private static boolean occupied(OccupancyGrid grid, int row, int col) {
+        return row >= 0 && col >= 0 && row < grid.geometry().rows() && col < grid.geometry().cols()
+                && grid.isOccupied(row, col);
+    }
+
+    private static LineString line(GeometryFactory f, int x0, int y0, int x1, int y1) {
+        return f.createLineString(new Coordinate[] {new Coordinate(x0, y0), new Coordinate(x1, y1)});
     }
 
     /**
@@ -161,12 +224,6 @@ public final class GridVectorizer {
         }
         kept.add(kept.get(0).copy());
         return kept.toArray(new Coordinate[0]);
-    }
-
-    private static Geometry rectangle(GeometryFactory f, GridGeometry g, double x0, double y0, double x1, double y1) {
-        Coordinate[] cs = {corner(g, x0, y0), corner(g, x1, y0), corner(g, x1, y1), corner(g, x0, y1), null};
-        cs[4] = cs[0];
-        return f.createPolygon(cs);
     }
 
     private static Coordinate corner(GridGeometry g, double gridX, double gridY) {

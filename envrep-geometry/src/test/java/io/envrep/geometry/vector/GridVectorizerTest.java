@@ -80,6 +80,33 @@ class GridVectorizerTest {
      * distances as one of the polygons; every vertex of the exact outline is within the tolerance of the simplified
      * segments.
      */
+    /**
+     * Far from the origin and rotated (1e9 m, yaw 0.7), on seeded random maps: the outline is valid and its CENTER
+     * rasterisation gives the occupied cells back (the union of rotated rectangles it replaced was invalid in 11
+     * of these 43 maps and lost cells in one).
+     */
+    @Test
+    void vectorize_farAndRotated_isValid_andRasterisesBackExactly() {
+        Random random = new Random(11);
+        for (int k = 0; k < 43; k++) {
+            int rows = 5 + random.nextInt(30);
+            int cols = 5 + random.nextInt(30);
+            GridGeometry g = new GridGeometry(rows, cols, 0.05, new Pose2D(1e9, 1e9, 0.7));
+            OccupancyGrid.Builder b = OccupancyGrid.builder(g).fill(CellState.FREE);
+            for (int r = 0; r < rows; r++) {
+                for (int c = 0; c < cols; c++) {
+                    if (random.nextDouble() < 0.45) {
+                        b.set(r, c, CellState.OCCUPIED);
+                    }
+                }
+            }
+            OccupancyGrid grid = b.build();
+            Geometry outline = GridVectorizer.vectorize(grid);
+            assertTrue(outline.isValid(), "map " + k);
+            assertEquals(grid, PolygonRasterizer.rasterize(outline, g), "map " + k);
+        }
+    }
+
     @Test
     void boundaries_areThePolygonsBoundary_mergedIntoStraightPieces() {
         Random random = new Random(5L);
