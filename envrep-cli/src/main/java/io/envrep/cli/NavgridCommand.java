@@ -10,6 +10,7 @@ import io.envrep.geometry.raster.RasterRule;
 import io.envrep.graph.io.PathPlannerNavGrid;
 import java.io.IOException;
 import java.io.OutputStreamWriter;
+import java.io.PrintWriter;
 import java.io.Writer;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.NoSuchFileException;
@@ -102,21 +103,35 @@ final class NavgridCommand implements Callable<Integer> {
             MapFiles.Loaded loaded = MapFiles.read(input, mapInput);
             grid = loaded.grid();
             inputs = loaded.files();
+            GridGeometry geo = grid.geometry();
+            double minX = Double.POSITIVE_INFINITY;
+            double minY = Double.POSITIVE_INFINITY;
+            double maxX = Double.NEGATIVE_INFINITY;
+            double maxY = Double.NEGATIVE_INFINITY;
+            for (double[] corner : new double[][] {{0, 0}, {geo.widthMeters(), 0}, {0, geo.heightMeters()},
+                {geo.widthMeters(), geo.heightMeters()}}) {
+                var w = geo.gridToWorld(corner[0], corner[1]);
+                minX = Math.min(minX, w.x());
+                minY = Math.min(minY, w.y());
+                maxX = Math.max(maxX, w.x());
+                maxY = Math.max(maxY, w.y());
+            }
             if (size == null) {
-                GridGeometry geo = grid.geometry();
-                double maxX = Double.NEGATIVE_INFINITY;
-                double maxY = Double.NEGATIVE_INFINITY;
-                for (double[] corner : new double[][] {{0, 0}, {geo.widthMeters(), 0}, {0, geo.heightMeters()},
-                    {geo.widthMeters(), geo.heightMeters()}}) {
-                    var w = geo.gridToWorld(corner[0], corner[1]);
-                    maxX = Math.max(maxX, w.x());
-                    maxY = Math.max(maxY, w.y());
-                }
                 if (!(maxX > 0) || !(maxY > 0)) {
                     throw new CliException(CliException.DATA, input + ": the map lies at x <= 0 or y <= 0, outside a "
                             + "PathPlanner field; give --field X,Y");
                 }
                 size = new double[] {maxX, maxY};
+            }
+            // PathPlanner's field starts at (0, 0): say so when part of the map falls outside it (most ROS maps have
+            // a negative origin), rather than leave it out silently
+            double slack = 1e-9 * Math.max(1, Math.max(Math.abs(maxX), Math.abs(maxY)));
+            if (minX < -slack || minY < -slack || maxX > size[0] + slack || maxY > size[1] + slack) {
+                PrintWriter err = spec.commandLine().getErr();
+                err.println(String.format(java.util.Locale.ROOT, "envrep: warning: %s: the map spans x %.3f to %.3f m "
+                        + "and y %.3f to %.3f m; the part outside the PathPlanner field [0, %.3f] x [0, %.3f] m is "
+                        + "left out", input, minX, maxX, minY, maxY, size[0], size[1]));
+                err.flush();
             }
         }
         PathPlannerNavGrid nav;

@@ -117,6 +117,15 @@ class RouteCommandTest {
         DemoCommandTest.Result r = DemoCommandTest.run("navgrid", SANDBOX, "--radius", "0.2", "--field", "8,4",
                 "--out", out.toString());
         assertEquals(0, r.code(), r.err());
+        // tb3_sandbox spans -10 to 9.2 m: most of it is outside the field, which is said, not done silently
+        assertEquals("envrep: warning: " + SANDBOX + ": the map spans x -10.000 to 9.200 m and y -10.000 to 9.200 m; "
+                + "the part outside the PathPlanner field [0, 8.000] x [0, 4.000] m is left out\n", r.err());
+        Path csv = dir.resolve("inside.csv");
+        Files.writeString(csv, "0,1\n0,0\n");
+        DemoCommandTest.Result inside = DemoCommandTest.run("navgrid", csv.toString(), "--resolution", "0.5",
+                "--radius", "0.1", "--out", dir.resolve("inside.json").toString());
+        assertEquals(0, inside.code(), inside.err());
+        assertEquals("", inside.err());
         JsonNode j = new ObjectMapper().readTree(Files.readString(out));
         assertEquals(8.0, j.get("field_size").get("x").asDouble());
         assertEquals(0.2, j.get("nodeSizeMeters").asDouble());
