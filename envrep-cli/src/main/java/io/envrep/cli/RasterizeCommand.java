@@ -96,8 +96,10 @@ final class RasterizeCommand implements Callable<Integer> {
         int cols = (int) Math.max(1, colsExact);
         int rows = (int) Math.max(1, rowsExact);
         GridGeometry frame = new GridGeometry(rows, cols, resolution, Pose2D.ofPosition(b[0], b[1]));
+        Geometry shapes = g;
         OccupancyGrid grid = g.isEmpty() ? OccupancyGrid.builder(frame).fill(CellState.FREE).build()
-                : PolygonRasterizer.of(new PolygonRasterizer.Options(rule, CenterArithmetic.STANDARD)).apply(g, frame);
+                : MapFiles.onMap(geometry, () -> PolygonRasterizer.of(new PolygonRasterizer.Options(rule,
+                        CenterArithmetic.STANDARD)).apply(shapes, frame));
         AtomicOutputs outputs = new AtomicOutputs();
         MapFiles.addGrid(outputs, out, OccupancyValues.of(grid), RosMap.Mode.TRINARY, imageFormat);
         outputs.refuseOverwriting(List.of(geometry)).commit();

@@ -123,6 +123,14 @@ class RasterizeCommandTest {
         assertEquals(2, DemoCommandTest.run("rasterize", wkt.toString(), "--resolution", "-1", "--out",
                 dir.resolve("p.yaml").toString()).code());
         assertFalse(Files.exists(dir.resolve("p.yaml")));
+        // a line without --rule any is refused naming the file
+        Path line = dir.resolve("line.wkt");
+        Files.writeString(line, "LINESTRING (0 0, 1 1)");
+        DemoCommandTest.Result notPolygonal = DemoCommandTest.run("rasterize", line.toString(), "--resolution", "0.1",
+                "--out", dir.resolve("l.yaml").toString());
+        assertEquals(3, notPolygonal.code(), notPolygonal.err());
+        assertTrue(notPolygonal.err().startsWith("envrep: " + line + ": "), notPolygonal.err());
+        assertFalse(Files.exists(dir.resolve("l.yaml")));
     }
 
     /**
