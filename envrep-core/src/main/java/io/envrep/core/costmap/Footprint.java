@@ -75,10 +75,13 @@ public record Footprint(List<WorldPoint> vertices) {
         if (!Double.isFinite(paddingMeters)) {
             throw new IllegalArgumentException("footprint padding must be finite, got " + paddingMeters);
         }
-        if (paddingMeters < 0 && -paddingMeters >= inscribedRadius()) {
-            throw new IllegalArgumentException("footprint padding " + paddingMeters + " m would shrink the footprint "
-                    + "past its inscribed radius " + inscribedRadius() + " m; expected a padding above -"
-                    + inscribedRadius() + " m");
+        if (paddingMeters < 0) {
+            double inscribed = inscribedRadius();
+            if (-paddingMeters >= inscribed) {
+                throw new IllegalArgumentException("footprint padding " + paddingMeters + " m would shrink the "
+                        + "footprint past its inscribed radius " + inscribed + " m; expected a padding above -"
+                        + inscribed + " m");
+            }
         }
         List<WorldPoint> v = new ArrayList<>();
         for (WorldPoint p : vertices) {

@@ -499,7 +499,7 @@ public final class RosMap {
             }
             return new GreyImage(w, h, (1 << model.getComponentSize(0)) - 1, samples, null, 0, alpha);
         }
-        boolean hasAlpha = img.getColorModel().hasAlpha();
+        boolean hasAlpha = model.hasAlpha();
         char[] samples = new char[w * h];
         byte[] alpha = hasAlpha ? new byte[w * h] : null;
         int[] argb = new int[w];

@@ -59,14 +59,13 @@ public final class LogOddsGrid {
     // a growing grid before its first scan
     private boolean empty;
     // per-scan buffers: the hit cells (grid index, and bit in the window or -1), the cells or runs of one beam, the
-    // beams' end points, whether they returned and whether they are traced at all
+    // beams' end points and whether they returned
     private int[] touched = new int[0];
     private long[] touchedBits = new long[0];
     private int[] cells = new int[1024];
     private double[] beamX = new double[0];
     private double[] beamY = new double[0];
     private boolean[] returned = new boolean[0];
-    private boolean[] traced = new boolean[0];
     /** The beams' end cells, {@code (int) floor} of their grid coordinates (saturated). */
     private int[] endCols = new int[0];
     private int[] endRows = new int[0];
@@ -271,7 +270,6 @@ public final class LogOddsGrid {
             beamX = new double[n];
             beamY = new double[n];
             returned = new boolean[n];
-            traced = new boolean[n];
             endCols = new int[n];
             endRows = new int[n];
         }
@@ -289,12 +287,9 @@ public final class LogOddsGrid {
         double headingSin = Math.sin(p.yaw());
         for (int i = 0; i < n; i++) {
             double range = r[i];
-            // NaN, 0 or below (-Inf too) is an invalid reading: the beam is not traced; at or above range_max
-            // (+Inf too) it returned nothing and clears up to clearRange
-            boolean valid = range > 0;
-            returned[i] = valid && range < scan.rangeMax();
-            traced[i] = returned[i] || valid && clearRange > 0;
-            double length = returned[i] ? range : traced[i] ? Math.min(clearRange, scan.rangeMax()) : 0;
+            returned[i] = range > 0 && range < scan.rangeMax();
+            double length = returned[i] ? range : traced(false, r[i], clearRange) ? Math.min(clearRange,
+                    scan.rangeMax()) : 0;
             ex[i] = p.x() + length * (headingCos * beamCos[i] - headingSin * beamSin[i]);
             ey[i] = p.y() + length * (headingSin * beamCos[i] + headingCos * beamSin[i]);
             if (!Double.isFinite(ex[i]) || !Double.isFinite(ey[i])) {
@@ -355,7 +350,7 @@ public final class LogOddsGrid {
         int r0 = startRow;
         int r1 = startRow;
         for (int i = 0; i < n; i++) {
-            if (traced[i]) {
+            if (traced(returned[i], r[i], clearRange)) {
                 int col = (int) Math.floor(ex[i]);
                 int row = (int) Math.floor(ey[i]);
                 endCols[i] = col;
@@ -397,7 +392,7 @@ public final class LogOddsGrid {
         far = 0;
         hits = 0;
         for (int i = 0; i < n; i++) {
-            if (!traced[i]) {
+            if (!traced(returned[i], r[i], clearRange)) {
                 continue;
             }
             boolean returns = returned[i];
@@ -438,6 +433,14 @@ public final class LogOddsGrid {
             }
         }
         return far + applyWindow();
+    }
+
+    /**
+     * Whether a beam is traced: it returned, or it returned nothing (a range at or above range_max, +Inf included)
+     * and clears; NaN, 0 or below (-Inf too) is an invalid reading, never traced.
+     */
+    private static boolean traced(boolean returned, float range, double clearRange) {
+        return returned || range > 0 && clearRange > 0;
     }
 
     /** Whether grid coordinates, cells, lie within {@link #MAX_COORDINATE} (false for NaN). */
@@ -776,10 +779,9 @@ public final class LogOddsGrid {
      * the start cell (Bresenham) farther than H from the start. Exact: a visited cell contains a point of the beam,
      * so the beam crosses the disc of radius {@code sqrt(2) / 2} round its centre, at distance {@code D >= H}: two
      * beams through it differ by at most {@code 2 asin(r / D)}, {@code r} the radius plus a slack of 0.02 cells for
-     * the rounding of end points and crossings (coordinates within {@link #MAX_COORDINATE}). Bresenham: a
-     * cell's centre lies within 0.5 of the line between the start and end cells' centres, whose direction is off the
-     * beam's by
-     * at most {@code asin(sqrt(2) / (D - 0.5))} at centre distance D along it: no sharing if
+     * the rounding of end points and crossings (coordinates within {@link #MAX_COORDINATE}). Bresenham: a cell's
+     * centre lies within 0.5 of the line between the start and end cells' centres, whose direction is off the beam's
+     * by at most {@code asin(sqrt(2) / (D - 0.5))} at centre distance D along it: no sharing if
      * {@code separation > 2 asin((sqrt(2) + e) / (D - 0.5)) + 2 asin((0.5 + e) / D)}.
      *
      * @param separation the least angle between beams, radians
