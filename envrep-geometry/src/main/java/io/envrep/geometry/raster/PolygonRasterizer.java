@@ -58,6 +58,12 @@ public final class PolygonRasterizer {
         }
     }
 
+    /**
+     * How far outside the grid, in cells, a point of a boundary or line still counts as on its outer edge (the
+     * rounding of world coordinates to grid units, and of the bounds to whole cells).
+     */
+    static final double EDGE_SLACK = 1e-9;
+
     private final Options options;
 
     private PolygonRasterizer(Options options) {
@@ -142,15 +148,26 @@ public final class PolygonRasterizer {
             outlines.add(ringCoordinates(line, g));
         }
         double res = g.resolution();
+        int rows = g.rows();
+        int cols = g.cols();
         for (double[] xy : outlines) {
             for (int i = 0; i + 3 < xy.length; i += 2) {
-                RayTracer.traverse((xy[i] - ox) / res, (xy[i + 1] - oy) / res, (xy[i + 2] - ox) / res,
-                        (xy[i + 3] - oy) / res, RayTracer.Traversal.EXACT, (row, col) -> {
-                            if (g.contains(row, col)) {
-                                boundary[row * g.cols() + col] = true;
-                            }
-                            return true;
-                        });
+                double x0 = (xy[i] - ox) / res;
+                double y0 = (xy[i + 1] - oy) / res;
+                double x1 = (xy[i + 2] - ox) / res;
+                double y1 = (xy[i + 3] - oy) / res;
+                RayTracer.traverse(x0, y0, x1, y1, RayTracer.Traversal.EXACT, (row, col) -> {
+                    if (g.contains(row, col)) {
+                        boundary[row * cols + col] = true;
+                    }
+                    return true;
+                });
+                // the grid's outer edges are closed: points on them (or within EDGE_SLACK outside) are in the edge
+                // cells, so that a wall along the map's right or top edge is not lost to the half-open cells
+                markEdge(x0, y0, x1, y1, -EDGE_SLACK, 0, rows, r -> boundary[r * cols] = true);
+                markEdge(x0, y0, x1, y1, cols, cols + EDGE_SLACK, rows, r -> boundary[r * cols + cols - 1] = true);
+                markEdge(y0, x0, y1, x1, -EDGE_SLACK, 0, cols, c -> boundary[c] = true);
+                markEdge(y0, x0, y1, x1, rows, rows + EDGE_SLACK, cols, c -> boundary[(rows - 1) * cols + c] = true);
             }
         }
         if (options.rule() == RasterRule.ANY) {
@@ -164,17 +181,53 @@ public final class PolygonRasterizer {
         // ALL: CENTER cells away from the boundary are inside; next to it, test the closed square exactly
         Geometry union = org.locationtech.jts.operation.union.UnaryUnionOp.union(new ArrayList<Geometry>(polygons));
         PreparedGeometry prepared = PreparedGeometryFactory.prepare(union);
-        int cols = g.cols();
-        for (int r = 0; r < g.rows(); r++) {
+        for (int r = 0; r < rows; r++) {
             for (int c = 0; c < cols; c++) {
                 int i = r * cols + c;
                 if (center[i] != occupied) {
                     continue;
                 }
-                if (!nearBoundary(boundary, g.rows(), cols, r, c) || prepared.covers(square(geometry, g, r, c))) {
+                if (!nearBoundary(boundary, rows, cols, r, c) || prepared.covers(square(geometry, g, r, c))) {
                     codes[i] = occupied;
                 }
             }
+        }
+    }
+
+    /**
+     * Marks, for the part of segment (a0, b0)-(a1, b1) with {@code a} in the slab {@code [lo, hi]} (a band along one
+     * outer edge of the grid, a being the coordinate across it), the cells {@code floor(b)} it spans, clamped to
+     * {@code [0, cells)}; nothing if the part misses the grid's extent {@code [-EDGE_SLACK, cells + EDGE_SLACK]}.
+     */
+    private static void markEdge(double a0, double b0, double a1, double b1, double lo, double hi, int cells,
+            java.util.function.IntConsumer mark) {
+        double t0 = 0;
+        double t1 = 1;
+        double da = a1 - a0;
+        if (da == 0) {
+            if (a0 < lo || a0 > hi) {
+                return;
+            }
+        } else {
+            double ta = (lo - a0) / da;
+            double tb = (hi - a0) / da;
+            t0 = Math.max(0, Math.min(ta, tb));
+            t1 = Math.min(1, Math.max(ta, tb));
+            if (t0 > t1) {
+                return;
+            }
+        }
+        double from = b0 + t0 * (b1 - b0);
+        double to = b0 + t1 * (b1 - b0);
+        double low = Math.min(from, to);
+        double high = Math.max(from, to);
+        if (high < -EDGE_SLACK || low > cells + EDGE_SLACK) {
+            return;
+        }
+        int first = (int) Math.max(0, Math.min(cells - 1, Math.floor(low)));
+        int last = (int) Math.max(0, Math.min(cells - 1, Math.floor(high)));
+        for (int k = first; k <= last; k++) {
+            mark.accept(k);
         }
     }
 

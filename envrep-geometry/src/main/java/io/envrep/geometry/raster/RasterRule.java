@@ -15,8 +15,11 @@ public enum RasterRule {
     CENTER,
     /**
      * Every cell that contains a point of the geometry, with the grid's half-open cells ({@code [c, c + 1) x
-     * [r, r + 1)}): the CENTER cells plus every cell the polygon boundaries (and line strings) pass through, by the
-     * exact ray traversal. Conservative: the marked cells cover the whole geometry. Lines are allowed.
+     * [r, r + 1)}) but its outer edges closed (a point on the grid's right or top edge, or within 1e-9 cells outside
+     * any edge, is in the edge cell, so a wall along the map's edge stays in it): the CENTER cells plus every cell
+     * the polygon boundaries (and line strings) pass through, by the exact ray traversal. Conservative: the marked
+     * cells cover the whole geometry within the grid. A boundary along a cell edge inside the grid marks the cells
+     * on its +x or +y side too (they contain its points). Lines are allowed.
      */
     ANY,
     /**

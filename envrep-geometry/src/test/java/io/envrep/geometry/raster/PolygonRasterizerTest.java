@@ -130,6 +130,41 @@ class PolygonRasterizerTest {
         assertTrue(grid.isOccupied(0, 0) && grid.isOccupied(0, 5) && !grid.isOccupied(0, 6));
     }
 
+    /**
+     * The grid's outer edges are closed for ANY: walls along all four edges of a 10 x 10 m map (as with the default
+     * bounds, the geometry's envelope) mark all 36 border cells, not only the left and bottom ones; a wall within
+     * 1e-9 cells outside the top edge still counts, one half a cell outside does not.
+     */
+    @Test
+    void any_wallsOnTheGridsOuterEdges_markTheEdgeCells() {
+        GridGeometry g = GridGeometry.of(10, 10, 1.0);
+        PolygonRasterizer any = PolygonRasterizer.of(new PolygonRasterizer.Options(RasterRule.ANY,
+                CenterArithmetic.STANDARD));
+        OccupancyGrid walls = any.apply(F.createLineString(new Coordinate[] {new Coordinate(0, 0),
+            new Coordinate(10, 0), new Coordinate(10, 10), new Coordinate(0, 10), new Coordinate(0, 0)}), g);
+        assertEquals(36, walls.count(CellState.OCCUPIED));
+        for (int k = 0; k < 10; k++) {
+            assertTrue(walls.isOccupied(k, 0) && walls.isOccupied(k, 9) && walls.isOccupied(0, k)
+                    && walls.isOccupied(9, k), "border cell " + k);
+        }
+        OccupancyGrid justAbove = any.apply(F.createLineString(new Coordinate[] {new Coordinate(2.5, 10 + 1e-12),
+            new Coordinate(4.5, 10 + 1e-12)}), g);
+        assertEquals(3, justAbove.count(CellState.OCCUPIED));
+        assertTrue(justAbove.isOccupied(9, 2) && justAbove.isOccupied(9, 4));
+        OccupancyGrid outside = any.apply(F.createLineString(new Coordinate[] {new Coordinate(2.5, 10.5),
+            new Coordinate(4.5, 10.5)}), g);
+        assertEquals(0, outside.count(CellState.OCCUPIED));
+        // a diagonal to the far corner ends in the corner cell; a wall crossing the right edge marks what is inside
+        OccupancyGrid diagonal = any.apply(F.createLineString(new Coordinate[] {new Coordinate(7.5, 7.5),
+            new Coordinate(10, 10)}), g);
+        assertEquals(3, diagonal.count(CellState.OCCUPIED));
+        assertTrue(diagonal.isOccupied(9, 9));
+        OccupancyGrid crossing = any.apply(F.createLineString(new Coordinate[] {new Coordinate(8.5, 3.5),
+            new Coordinate(12, 3.5)}), g);
+        assertEquals(2, crossing.count(CellState.OCCUPIED));
+        assertTrue(crossing.isOccupied(3, 8) && crossing.isOccupied(3, 9));
+    }
+
     @Test
     void center_polygonWithHole_leavesTheHoleFree() {
         LinearRing shell = F.createLinearRing(new Coordinate[] {new Coordinate(0, 0), new Coordinate(1, 0),
