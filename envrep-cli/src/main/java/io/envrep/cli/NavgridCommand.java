@@ -4,9 +4,7 @@ import io.envrep.core.grid.GridGeometry;
 import io.envrep.core.grid.OccupancyGrid;
 import io.envrep.core.grid.Pose2D;
 import io.envrep.geometry.io.GeometryFiles;
-import io.envrep.geometry.raster.CenterArithmetic;
-import io.envrep.geometry.raster.PolygonRasterizer;
-import io.envrep.geometry.raster.RasterRule;
+import io.envrep.geometry.segment.GeometricMap;
 import io.envrep.graph.io.PathPlannerNavGrid;
 import java.io.IOException;
 import java.io.OutputStreamWriter;
@@ -17,6 +15,7 @@ import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.Callable;
+import org.locationtech.jts.geom.Envelope;
 import org.locationtech.jts.geom.Geometry;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -29,9 +28,10 @@ import picocli.CommandLine.Spec;
 /** {@code envrep navgrid MAP|GEOMETRY --radius R --out navgrid.json}: PathPlanner's navigation grid. */
 @Command(name = "navgrid", mixinStandardHelpOptions = true,
         description = "Writes PathPlanner's navgrid.json (field_size, nodeSizeMeters, grid: true = obstacle) from a map "
-                + "or from obstacle polygons (.wkt, .geojson; rasterised with the ANY rule at a quarter node), with the "
-                + "robot radius applied: a node is free only if every map cell it overlaps is free for the robot's "
-                + "centre. The map's world frame is the field frame.")
+                + "or from obstacle polygons and lines (.wkt, .geojson), with the robot radius applied: a node is free only "
+                + "if every map cell it overlaps is free for the robot's centre, or, for obstacle geometry, if every "
+                + "point of it is at least the radius from the obstacles (measured exactly). The map's world frame "
+                + "is the field frame.")
 final class NavgridCommand implements Callable<Integer> {
 
     @Spec
@@ -74,7 +74,7 @@ final class NavgridCommand implements Callable<Integer> {
         }
         double[] size = field == null ? null : parseField();
         String ext = MapFiles.extension(input);
-        OccupancyGrid grid;
+        PathPlannerNavGrid nav;
         List<Path> inputs;
         if (ext.equals("wkt") || ext.equals("geojson")) {
             if (size == null) {
@@ -88,20 +88,25 @@ final class NavgridCommand implements Callable<Integer> {
             } catch (IOException e) {
                 throw new CliException(CliException.FAILED, input + ": cannot read: " + e.getMessage(), e);
             }
-            double res = nodeSize / 4;
-            double cells = Math.ceil(size[0] / res - 1e-9) * Math.ceil(size[1] / res - 1e-9);
-            if (cells > GridGeometry.MAX_CELLS) {
-                throw new CliException(CliException.DATA, "--field " + field + " at " + res + " m is " + cells
-                        + " cells, more than " + GridGeometry.MAX_CELLS);
-            }
-            GridGeometry frame = new GridGeometry((int) Math.ceil(size[1] / res - 1e-9),
-                    (int) Math.ceil(size[0] / res - 1e-9), res, Pose2D.ofPosition(0, 0));
-            grid = PolygonRasterizer.of(new PolygonRasterizer.Options(RasterRule.ANY, CenterArithmetic.STANDARD))
-                    .apply(g, frame);
+            GeometricMap obstacles = MapFiles.onMap(input, () -> GeometricMap.of(g));
+            Envelope env = g.getEnvelopeInternal();
+            warnOutside(env.getMinX(), env.getMinY(), env.getMaxX(), env.getMaxY(), size, "geometry");
+            // exact: a node is an obstacle if a point of its closed square is within the radius of an obstacle (or
+            // touches one), or if it reaches beyond the field
+            double[] extent = size;
+            nav = MapFiles.onMap(input, () -> PathPlannerNavGrid.of(extent[0], extent[1], nodeSize, (row, col) -> {
+                Envelope node = new Envelope(col * nodeSize, (col + 1) * nodeSize, row * nodeSize,
+                        (row + 1) * nodeSize);
+                if (node.getMaxX() > extent[0] + 1e-9 * nodeSize || node.getMaxY() > extent[1] + 1e-9 * nodeSize) {
+                    return true;
+                }
+                double d = obstacles.distance(node);
+                return d == 0 || d < radius;
+            }));
             inputs = List.of(input);
         } else {
             MapFiles.Loaded loaded = MapFiles.read(input, mapInput);
-            grid = loaded.grid();
+            OccupancyGrid grid = loaded.grid();
             inputs = loaded.files();
             GridGeometry geo = grid.geometry();
             double minX = Double.POSITIVE_INFINITY;
@@ -123,22 +128,9 @@ final class NavgridCommand implements Callable<Integer> {
                 }
                 size = new double[] {maxX, maxY};
             }
-            // PathPlanner's field starts at (0, 0): say so when part of the map falls outside it (most ROS maps have
-            // a negative origin), rather than leave it out silently
-            double slack = 1e-9 * Math.max(1, Math.max(Math.abs(maxX), Math.abs(maxY)));
-            if (minX < -slack || minY < -slack || maxX > size[0] + slack || maxY > size[1] + slack) {
-                PrintWriter err = spec.commandLine().getErr();
-                err.println(String.format(java.util.Locale.ROOT, "envrep: warning: %s: the map spans x %.3f to %.3f m "
-                        + "and y %.3f to %.3f m; the part outside the PathPlanner field [0, %.3f] x [0, %.3f] m is "
-                        + "left out", input, minX, maxX, minY, maxY, size[0], size[1]));
-                err.flush();
-            }
-        }
-        PathPlannerNavGrid nav;
-        try {
-            nav = PathPlannerNavGrid.of(grid, radius, nodeSize, size[0], size[1]);
-        } catch (IllegalArgumentException e) {
-            throw new CliException(CliException.DATA, input + ": " + e.getMessage());
+            warnOutside(minX, minY, maxX, maxY, size, "map");
+            double[] extent = size;
+            nav = MapFiles.onMap(input, () -> PathPlannerNavGrid.of(grid, radius, nodeSize, extent[0], extent[1]));
         }
         new AtomicOutputs().add(out, o -> {
             Writer w = new OutputStreamWriter(o, StandardCharsets.UTF_8);
@@ -146,6 +138,21 @@ final class NavgridCommand implements Callable<Integer> {
             w.flush();
         }).refuseOverwriting(inputs).commit();
         return 0;
+    }
+
+    /**
+     * PathPlanner's field starts at (0, 0): says so on stderr when part of the input falls outside it (most ROS maps
+     * have a negative origin), rather than leave it out silently.
+     */
+    private void warnOutside(double minX, double minY, double maxX, double maxY, double[] size, String what) {
+        double slack = 1e-9 * Math.max(1, Math.max(Math.abs(maxX), Math.abs(maxY)));
+        if (minX < -slack || minY < -slack || maxX > size[0] + slack || maxY > size[1] + slack) {
+            PrintWriter err = spec.commandLine().getErr();
+            err.println(String.format(java.util.Locale.ROOT, "envrep: warning: %s: the %s spans x %.3f to %.3f m "
+                    + "and y %.3f to %.3f m; the part outside the PathPlanner field [0, %.3f] x [0, %.3f] m is "
+                    + "left out", input, what, minX, maxX, minY, maxY, size[0], size[1]));
+            err.flush();
+        }
     }
 
     private double[] parseField() {

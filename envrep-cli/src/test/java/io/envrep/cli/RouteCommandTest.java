@@ -141,6 +141,22 @@ class RouteCommandTest {
         assertTrue(grid.get(7).get(7).asBoolean(), "inside the box");
         assertTrue(grid.get(7).get(4).asBoolean(), "x in [0.8, 1.0]: within 0.3 m of the box");
         assertTrue(!grid.get(7).get(2).asBoolean(), "x in [0.4, 0.6]: clear of the box");
+        // the node [0.6, 0.8]^2 comes within 0.283 m of the box's corner (1, 1): it is an obstacle (measured from
+        // raster cell centres, as before, it was not)
+        assertTrue(grid.get(3).get(3).asBoolean(), "0.283 m from the corner");
+        assertTrue(!grid.get(2).get(2).asBoolean(), "[0.4, 0.6]^2: 0.566 m from the corner");
+        // every node as JTS measures it: an obstacle iff its closed square comes within the radius of the box
+        org.locationtech.jts.geom.GeometryFactory f = new org.locationtech.jts.geom.GeometryFactory();
+        org.locationtech.jts.geom.Geometry box = f.toGeometry(new org.locationtech.jts.geom.Envelope(1, 2, 1, 2));
+        assertEquals(15, grid.size());
+        for (int i = 0; i < 15; i++) {
+            for (int c = 0; c < 20; c++) {
+                double d = box.distance(f.toGeometry(new org.locationtech.jts.geom.Envelope(c * 0.2, (c + 1) * 0.2,
+                        i * 0.2, (i + 1) * 0.2)));
+                assertEquals(d < 0.3, grid.get(i).get(c).asBoolean(), "node " + i + ", " + c + " at " + d + " m");
+            }
+        }
+        assertEquals("", p.err());
         assertEquals(2, DemoCommandTest.run("navgrid", wkt.toString(), "--radius", "0.3", "--out",
                 dir.resolve("p3.json").toString()).code(), "geometry needs --field");
     }

@@ -147,6 +147,48 @@ public final class GeometricMap {
     }
 
     /**
+     * The distance from a closed axis-aligned box to the obstacles: 0 if the box meets a segment or polygon
+     * boundary or lies inside a polygon, else the least distance from a point of the box to a segment. O(log n) on
+     * average, as {@link #distance(Coordinate)}.
+     *
+     * @param box a box in metres, not null (empty: refused)
+     * @return metres, {@code >= 0}
+     * @throws IllegalArgumentException if the box is empty or not finite
+     */
+    public double distance(Envelope box) {
+        Objects.requireNonNull(box, "box");
+        if (box.isNull() || !Double.isFinite(box.getMinX()) || !Double.isFinite(box.getMaxX())
+                || !Double.isFinite(box.getMinY()) || !Double.isFinite(box.getMaxY())) {
+            throw new IllegalArgumentException("box must be finite and not empty, got " + box);
+        }
+        Coordinate corner = new Coordinate(box.getMinX(), box.getMinY());
+        // no boundary meets the box unless the nearest one is at 0; then a box inside a polygon has every point in it
+        if (isInside(corner)) {
+            return 0;
+        }
+        Coordinate[] c = {corner, new Coordinate(box.getMaxX(), box.getMinY()),
+            new Coordinate(box.getMaxX(), box.getMaxY()), new Coordinate(box.getMinX(), box.getMaxY())};
+        LineSegment[] sides = {new LineSegment(c[0], c[1]), new LineSegment(c[1], c[2]),
+            new LineSegment(c[2], c[3]), new LineSegment(c[3], c[0])};
+        Object nearest = index.nearestNeighbour(box, sides, (a, b) -> boxDistance(box,
+                (LineSegment[]) (a.getItem() instanceof LineSegment[] ? a.getItem() : b.getItem()),
+                (LineSegment) (a.getItem() instanceof LineSegment ? a.getItem() : b.getItem())));
+        return boxDistance(box, sides, (LineSegment) nearest);
+    }
+
+    /** The distance from a segment to a closed box with these sides: 0 if an end lies in it or it crosses one. */
+    private static double boxDistance(Envelope box, LineSegment[] sides, LineSegment s) {
+        if (box.covers(s.p0) || box.covers(s.p1)) {
+            return 0;
+        }
+        double d = Double.POSITIVE_INFINITY;
+        for (LineSegment side : sides) {
+            d = Math.min(d, side.distance(s));
+        }
+        return d;
+    }
+
+    /**
      * The signed distance: {@link #distance} outside every polygon, its negation inside one (on a boundary, 0).
      *
      * @param p a point

@@ -13,9 +13,11 @@ import net.jqwik.api.constraints.DoubleRange;
 import org.junit.jupiter.api.Test;
 import org.locationtech.jts.algorithm.Distance;
 import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.Envelope;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.GeometryFactory;
 import org.locationtech.jts.geom.LineSegment;
+import org.locationtech.jts.geom.LinearRing;
 import org.locationtech.jts.geom.Polygon;
 
 class SegmentDistancesTest {
@@ -106,6 +108,53 @@ class SegmentDistancesTest {
         }
         double[] residuals = map.residuals(points);
         assertEquals(map.distance(points.get(17)), residuals[17]);
+    }
+
+    /**
+     * A box's distance to the map equals JTS's polygon distance (DistanceOp, 0 when the box overlaps or lies inside
+     * an obstacle) on seeded random boxes round random polygons (one with a hole) and lines, boxes that touch,
+     * straddle, lie inside or in the hole included.
+     */
+    @Test
+    void geometricMap_boxDistance_equalsJtsDistance() {
+        Random random = new Random(20261224L);
+        List<Geometry> parts = new ArrayList<>();
+        for (int k = 0; k < 12; k++) {
+            double cx = random.nextDouble() * 30;
+            double cy = random.nextDouble() * 30;
+            double w = 0.5 + 3 * random.nextDouble();
+            parts.add(F.createPolygon(new Coordinate[] {new Coordinate(cx, cy), new Coordinate(cx + w, cy + 0.3),
+                new Coordinate(cx + 0.7 * w, cy + 2), new Coordinate(cx, cy)}));
+            parts.add(F.createLineString(new Coordinate[] {new Coordinate(cx + 4, cy), new Coordinate(cx + 6,
+                cy + 2 * random.nextDouble())}));
+        }
+        LinearRing shell = F.createLinearRing(new Coordinate[] {new Coordinate(40, 0), new Coordinate(50, 0),
+            new Coordinate(50, 10), new Coordinate(40, 10), new Coordinate(40, 0)});
+        LinearRing hole = F.createLinearRing(new Coordinate[] {new Coordinate(42, 2), new Coordinate(42, 8),
+            new Coordinate(48, 8), new Coordinate(48, 2), new Coordinate(42, 2)});
+        parts.add(F.createPolygon(shell, new LinearRing[] {hole}));
+        Geometry obstacles = F.buildGeometry(parts);
+        GeometricMap map = GeometricMap.of(obstacles);
+        int zero = 0;
+        for (int k = 0; k < 3000; k++) {
+            double x = random.nextDouble() * 56 - 3;
+            double y = random.nextDouble() * 36 - 3;
+            // a quarter of the boxes have a corner on a vertex: touching counts as meeting
+            if (k % 4 == 0) {
+                Coordinate[] cs = parts.get(random.nextInt(parts.size())).getCoordinates();
+                Coordinate v = cs[random.nextInt(cs.length)];
+                x = v.x;
+                y = v.y;
+            }
+            Envelope box = new Envelope(x, x + random.nextDouble() * 2, y, y + random.nextDouble() * 2);
+            double expected = obstacles.distance(F.toGeometry(box));
+            assertEquals(expected, map.distance(box), 1e-12, box.toString());
+            zero += expected == 0 ? 1 : 0;
+        }
+        assertTrue(zero > 750 && zero < 2500, "boxes that meet an obstacle: " + zero);
+        assertEquals(2.0, map.distance(new Envelope(44, 46, 4, 6)), 1e-12, "in the hole, 2 m from its sides");
+        assertEquals(0.0, map.distance(new Envelope(49, 49.5, 9, 9.5)), "inside");
+        assertThrows(IllegalArgumentException.class, () -> map.distance(new Envelope()));
     }
 
     /**

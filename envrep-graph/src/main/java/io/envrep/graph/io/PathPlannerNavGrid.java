@@ -45,6 +45,21 @@ public final class PathPlannerNavGrid {
     }
 
     /**
+     * Which nodes are obstacles, for {@link #of(double, double, double, NodeTest)}.
+     */
+    @FunctionalInterface
+    public interface NodeTest {
+        /**
+         * Whether a node is an obstacle.
+         *
+         * @param row the node's row: it covers {@code y} in {@code [row, row + 1) * nodeSize}
+         * @param col the node's column: it covers {@code x} in {@code [col, col + 1) * nodeSize}
+         * @return true for an obstacle node
+         */
+        boolean isObstacle(int row, int col);
+    }
+
+    /**
      * Makes the navigation grid of a map, the map's world frame being PathPlanner's field frame.
      *
      * @param grid         the map
@@ -59,6 +74,55 @@ public final class PathPlannerNavGrid {
     public static PathPlannerNavGrid of(OccupancyGrid grid, double radiusMeters, double nodeSize, double fieldX,
             double fieldY) {
         Objects.requireNonNull(grid, "grid");
+        requireSizes(nodeSize, fieldX, fieldY);
+        OccupancyGrid free = DiscInflation.inflate(grid, new DiscInflation.Options(radiusMeters, CollisionRule.OPEN,
+                true), UnknownCells.OCCUPIED);
+        GridGeometry geo = grid.geometry();
+        // sample each node's half-open square [j, j + 1) x [i, i + 1) (in nodes) at spacing at most half a map
+        // cell, edges included (the far ones a billionth of a node inside), so that every cell it overlaps is seen
+        int samples = Math.max(2, (int) Math.ceil(2 * nodeSize / geo.resolution()) + 1);
+        double last = 1 - 1e-9;
+        return of(fieldX, fieldY, nodeSize, (i, j) -> {
+            for (int a = 0; a < samples; a++) {
+                double y = (i + last * a / (samples - 1)) * nodeSize;
+                for (int b = 0; b < samples; b++) {
+                    double x = (j + last * b / (samples - 1)) * nodeSize;
+                    Optional<Cell> c = geo.worldToCell(new WorldPoint(x, y));
+                    if (c.isEmpty() || free.state(c.get().row(), c.get().col()) != CellState.FREE) {
+                        return true;
+                    }
+                }
+            }
+            return false;
+        });
+    }
+
+    /**
+     * Makes a navigation grid whose obstacle nodes a test picks (for obstacles that are not a grid, such as
+     * polygons measured exactly), node by node in row-major order.
+     *
+     * @param fieldX   the field length along x in metres ({@code > 0})
+     * @param fieldY   the field width along y in metres ({@code > 0})
+     * @param nodeSize the node size in metres ({@code > 0})
+     * @param obstacle which nodes are obstacles
+     * @return the navigation grid, {@code ceil(fieldY / nodeSize)} rows by {@code ceil(fieldX / nodeSize)} columns
+     * @throws IllegalArgumentException if a size is not positive and finite, or the grid would have more than
+     *                                  {@code 10^8} nodes
+     */
+    public static PathPlannerNavGrid of(double fieldX, double fieldY, double nodeSize, NodeTest obstacle) {
+        Objects.requireNonNull(obstacle, "obstacle");
+        long[] shape = requireSizes(nodeSize, fieldX, fieldY);
+        boolean[][] nodes = new boolean[(int) shape[0]][(int) shape[1]];
+        for (int i = 0; i < nodes.length; i++) {
+            for (int j = 0; j < nodes[i].length; j++) {
+                nodes[i][j] = obstacle.isObstacle(i, j);
+            }
+        }
+        return new PathPlannerNavGrid(fieldX, fieldY, nodeSize, nodes);
+    }
+
+    /** The rows and columns of a navigation grid of these sizes, validated. */
+    private static long[] requireSizes(double nodeSize, double fieldX, double fieldY) {
         for (double v : new double[] {nodeSize, fieldX, fieldY}) {
             if (!(v > 0) || !Double.isFinite(v)) {
                 throw new IllegalArgumentException("node and field sizes must be finite and > 0 m, got node "
@@ -72,29 +136,7 @@ public final class PathPlannerNavGrid {
             throw new IllegalArgumentException("a navigation grid of " + rows + " x " + cols + " nodes is too large "
                     + "(at most 10^8); use a larger node size");
         }
-        OccupancyGrid free = DiscInflation.inflate(grid, new DiscInflation.Options(radiusMeters, CollisionRule.OPEN,
-                true), UnknownCells.OCCUPIED);
-        GridGeometry geo = grid.geometry();
-        boolean[][] obstacle = new boolean[(int) rows][(int) cols];
-        // sample each node's half-open square [j, j + 1) x [i, i + 1) (in nodes) at spacing at most half a map
-        // cell, edges included (the far ones a billionth of a node inside), so that every cell it overlaps is seen
-        int samples = Math.max(2, (int) Math.ceil(2 * nodeSize / geo.resolution()) + 1);
-        double last = 1 - 1e-9;
-        for (int i = 0; i < rows; i++) {
-            for (int j = 0; j < cols; j++) {
-                boolean blocked = false;
-                for (int a = 0; a < samples && !blocked; a++) {
-                    double y = (i + last * a / (samples - 1)) * nodeSize;
-                    for (int b = 0; b < samples && !blocked; b++) {
-                        double x = (j + last * b / (samples - 1)) * nodeSize;
-                        Optional<Cell> c = geo.worldToCell(new WorldPoint(x, y));
-                        blocked = c.isEmpty() || free.state(c.get().row(), c.get().col()) != CellState.FREE;
-                    }
-                }
-                obstacle[i][j] = blocked;
-            }
-        }
-        return new PathPlannerNavGrid(fieldX, fieldY, nodeSize, obstacle);
+        return new long[] {rows, cols};
     }
 
     /**
