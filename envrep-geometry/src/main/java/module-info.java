@@ -10,6 +10,7 @@ module io.envrep.geometry {
     requires transitive io.envrep.core;
     requires transitive org.locationtech.jts;
     requires org.locationtech.jts.io;
+    requires com.fasterxml.jackson.databind;
 
     exports io.envrep.geometry.raster;
     exports io.envrep.geometry.segment;

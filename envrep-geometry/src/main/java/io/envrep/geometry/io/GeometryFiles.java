@@ -1,14 +1,19 @@
 package io.envrep.geometry.io;
 
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
 import java.io.IOException;
 import java.io.StringReader;
 import java.io.Writer;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.Objects;
+import java.util.Optional;
 import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.GeometryFactory;
@@ -27,9 +32,12 @@ import org.locationtech.jts.operation.valid.TopologyValidationError;
  * Reads and writes obstacle geometry as WKT ({@code .wkt}) or GeoJSON ({@code .geojson}, {@code .json}) with the JTS
  * readers, and checks it: an invalid geometry (self-intersection, ring not closed, ...) is refused with JTS
  * {@link IsValidOp}'s reason and location unless repair is asked for ({@link GeometryFixer}); non-finite
- * coordinates and empty geometry are refused.
+ * coordinates and empty geometry are refused. GeoJSON features without a geometry ({@code "geometry": null}) are
+ * skipped.
  */
 public final class GeometryFiles {
+
+    private static final ObjectMapper JSON = new ObjectMapper();
 
     private GeometryFiles() {
     }
@@ -69,7 +77,7 @@ public final class GeometryFiles {
         String format = wkt ? "WKT" : "GeoJSON";
         Geometry g;
         try {
-            g = wkt ? readWkt(text) : new GeoJsonReader(new GeometryFactory()).read(text);
+            g = wkt ? readWkt(text) : readGeoJson(text);
         } catch (ParseException e) {
             throw new IllegalArgumentException(path + ": malformed " + format + ": " + e.getMessage().replace('\n', ' '));
         } catch (RuntimeException e) {
@@ -77,6 +85,60 @@ public final class GeometryFiles {
             throw new IllegalArgumentException(path + ": malformed " + format + ": " + e.getMessage());
         }
         return emptyAllowed && g.isEmpty() ? g : check(g, path.toString(), repair);
+    }
+
+    /**
+     * A GeoJSON text: a geometry, a Feature or a FeatureCollection (its features' geometries as a collection, as JTS's
+     * reader gives them). A feature whose geometry is {@code null} (RFC 7946 3.2: an unlocated feature) contributes
+     * nothing; a Feature with none is an empty collection.
+     */
+    private static Geometry readGeoJson(String text) throws ParseException {
+        GeometryFactory factory = new GeometryFactory();
+        GeoJsonReader reader = new GeoJsonReader(factory);
+        JsonNode root;
+        try {
+            root = JSON.readTree(text);
+        } catch (JsonProcessingException e) {
+            throw new ParseException("at line " + e.getLocation().getLineNr() + ", column "
+                    + e.getLocation().getColumnNr() + ": " + e.getOriginalMessage().replaceAll(
+                            "\\[Source: [^;\\]]*; line: (\\d+), column: (\\d+)]", "(line $1, column $2)"));
+        }
+        if (root == null || !root.isObject()) {
+            throw new ParseException("expected a GeoJSON object, got " + (root == null ? "no value"
+                    : root.getNodeType().toString().toLowerCase(Locale.ROOT)));
+        }
+        String type = root.path("type").asText("");
+        if (type.equals("Feature")) {
+            return featureGeometry(root, reader).orElse(factory.createGeometryCollection());
+        }
+        if (!type.equals("FeatureCollection")) {
+            return reader.read(text);
+        }
+        JsonNode features = root.get("features");
+        if (features == null || !features.isArray()) {
+            throw new ParseException("a FeatureCollection needs a \"features\" array");
+        }
+        List<Geometry> parts = new ArrayList<>();
+        for (int i = 0; i < features.size(); i++) {
+            try {
+                featureGeometry(features.get(i), reader).ifPresent(parts::add);
+            } catch (ParseException | RuntimeException e) {
+                throw new ParseException("feature " + i + ": " + e.getMessage());
+            }
+        }
+        return factory.createGeometryCollection(parts.toArray(new Geometry[0]));
+    }
+
+    /** A Feature's geometry, empty if it is null (or missing). */
+    private static Optional<Geometry> featureGeometry(JsonNode feature, GeoJsonReader reader) throws ParseException {
+        if (!feature.isObject() || !feature.path("type").asText("").equals("Feature")) {
+            throw new ParseException("expected an object of type \"Feature\"");
+        }
+        JsonNode geometry = feature.get("geometry");
+        if (geometry == null || geometry.isNull()) {
+            return Optional.empty();
+        }
+        return Optional.of(reader.read(geometry.toString()));
     }
 
     /**

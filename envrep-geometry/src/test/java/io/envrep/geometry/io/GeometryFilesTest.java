@@ -64,6 +64,45 @@ class GeometryFilesTest {
     }
 
     /** Several geometries in one WKT file are all read; text after a geometry that is not one is refused. */
+    /**
+     * RFC 7946 3.2: a feature's geometry may be null (an unlocated feature); it is skipped, not a parse error.
+     * Features' geometries come back as a collection, as JTS's reader gives them; errors name the feature, or the
+     * line and column of malformed JSON.
+     */
+    @Test
+    void geoJson_featuresWithoutGeometry_areSkipped_andErrorsSayWhere() throws IOException {
+        Path fc = dir.resolve("fc.geojson");
+        Files.writeString(fc, "{\"type\": \"FeatureCollection\", \"features\": [\n"
+                + "{\"type\": \"Feature\", \"geometry\": null, \"properties\": {\"note\": \"a label\"}},\n"
+                + "{\"type\": \"Feature\", \"properties\": {}, \"geometry\": {\"type\": \"Polygon\", "
+                + "\"coordinates\": [[[1, 1], [2, 1], [2, 2], [1, 2], [1, 1]]]}},\n"
+                + "{\"type\": \"Feature\", \"geometry\": {\"type\": \"LineString\", \"coordinates\": "
+                + "[[3, 0], [3, 4.25]]}, \"properties\": null}]}");
+        Geometry g = GeometryFiles.read(fc, false);
+        assertEquals("GEOMETRYCOLLECTION (POLYGON ((1 1, 2 1, 2 2, 1 2, 1 1)), LINESTRING (3 0, 3 4.25))",
+                g.toText());
+        Path lone = dir.resolve("lone.geojson");
+        Files.writeString(lone, "{\"type\": \"Feature\", \"geometry\": null, \"properties\": {}}");
+        assertTrue(GeometryFiles.read(lone, false, true).isEmpty());
+        assertTrue(assertThrows(IllegalArgumentException.class, () -> GeometryFiles.read(lone, false)).getMessage()
+                .contains("the geometry is empty"));
+        Path third = dir.resolve("third.geojson");
+        Files.writeString(third, "{\"type\": \"FeatureCollection\", \"features\": [{\"type\": \"Feature\", "
+                + "\"geometry\": null}, {\"type\": \"Feature\", \"geometry\": null}, {\"type\": \"Feature\", "
+                + "\"geometry\": {\"type\": \"Polygon\", \"coordinates\": 7}}]}");
+        String m = assertThrows(IllegalArgumentException.class, () -> GeometryFiles.read(third, false)).getMessage();
+        assertTrue(m.startsWith(third + ": malformed GeoJSON: feature 2: "), m);
+        Path cut = dir.resolve("cut.geojson");
+        Files.writeString(cut, "{\"type\": \"FeatureCollection\",\n \"features\": [");
+        m = assertThrows(IllegalArgumentException.class, () -> GeometryFiles.read(cut, false)).getMessage();
+        assertTrue(m.startsWith(cut + ": malformed GeoJSON: at line 2, column "), m);
+        assertTrue(!m.contains("Source"), m);
+        Path notObject = dir.resolve("list.geojson");
+        Files.writeString(notObject, "[1, 2]");
+        assertEquals(notObject + ": malformed GeoJSON: expected a GeoJSON object, got array", assertThrows(
+                IllegalArgumentException.class, () -> GeometryFiles.read(notObject, false)).getMessage());
+    }
+
     @Test
     void wkt_everyGeometryIsRead_andTrailingTextIsRefused() throws IOException {
         Path two = dir.resolve("two.wkt");

@@ -54,7 +54,8 @@ public final class Nav2RouteGeoJson {
             root = JSON.readTree(in);
         } catch (com.fasterxml.jackson.core.JsonProcessingException e) {
             throw new IllegalArgumentException(source + ": malformed JSON at line " + e.getLocation().getLineNr()
-                    + ", column " + e.getLocation().getColumnNr() + ": " + e.getOriginalMessage());
+                    + ", column " + e.getLocation().getColumnNr() + ": " + e.getOriginalMessage().replaceAll(
+                            "\\[Source: [^;\\]]*; line: (\\d+), column: (\\d+)]", "(line $1, column $2)"));
         }
         JsonNode features = root == null ? null : root.get("features");
         if (features == null || !features.isArray()) {

@@ -97,5 +97,8 @@ class Nav2RouteGeoJsonTest {
         IllegalArgumentException malformed = assertThrows(IllegalArgumentException.class, () -> Nav2RouteGeoJson.read(
                 new StringReader("{\"features\": [,]}"), "g.geojson"));
         assertTrue(malformed.getMessage().startsWith("g.geojson: malformed JSON at line 1"), malformed.getMessage());
+        IllegalArgumentException cut = assertThrows(IllegalArgumentException.class, () -> Nav2RouteGeoJson.read(
+                new StringReader("{\"features\": [\n"), "g.geojson"));
+        assertTrue(cut.getMessage().endsWith("(start marker at (line 1, column 14))"), cut.getMessage());
     }
 }
