@@ -42,7 +42,8 @@ import picocli.CommandLine.Spec;
                 + "between two place ids.",
             "On a map (.yaml, .npy, .csv, .json): a path for a disc robot of --radius between two world points, by "
                 + "grid A*, the roadmap, or the hybrid planner (default: roadmap route, grid joins, shortcuts, pulled taut). "
-                + "--queries answers many x0,y0,x1,y1 lines, one JSON object per line.",
+                + "--queries answers many x0,y0,x1,y1 lines, one JSON object per line (a query with a bad point gets "
+                + "one with its \"error\", and the command exits 3 after answering the others).",
             "Exit code 1 when there is no route (nothing is written), 3 for bad data (unknown ids, points outside the "
                 + "map or in an obstacle with no free cell within --repair)."})
 final class RouteCommand implements Callable<Integer> {
@@ -201,6 +202,9 @@ final class RouteCommand implements Callable<Integer> {
         List<Map<String, Object>> results = new ArrayList<>();
         boolean allFound = true;
         PlannedPath last = null;
+        // in a batch, a query with a bad point gets an object with its error and the others are still answered
+        String firstBad = null;
+        int bad = 0;
         for (int i = 0; i < pairs.size(); i++) {
             double[] q = pairs.get(i);
             long t0 = System.nanoTime();
@@ -208,13 +212,18 @@ final class RouteCommand implements Callable<Integer> {
             try {
                 p = hybrid.plan(new WorldPoint(q[0], q[1]), new WorldPoint(q[2], q[3]), planner);
             } catch (IllegalArgumentException e) {
-                String where = queries != null ? queries + ": line " + (i + 1) + ": " : input + ": ";
-                throw new CliException(CliException.DATA, where + e.getMessage());
+                if (queries == null) {
+                    throw new CliException(CliException.DATA, input + ": " + e.getMessage());
+                }
+                firstBad = firstBad != null ? firstBad : queries + ": line " + (int) q[4] + ": " + e.getMessage();
+                bad++;
+                results.add(toJson(null, e.getMessage(), (System.nanoTime() - t0) / 1e6));
+                continue;
             }
             double ms = (System.nanoTime() - t0) / 1e6 + (queries == null ? setupMs : 0);
             allFound &= p.found();
             last = p;
-            results.add(toJson(p, ms));
+            results.add(toJson(p, null, ms));
         }
         if (picture != null && allFound) {
             PlannedPath drawn = last;
@@ -234,6 +243,10 @@ final class RouteCommand implements Callable<Integer> {
             }
         }
         out.flush();
+        if (firstBad != null) {
+            throw new CliException(CliException.DATA, firstBad + (bad > 1 ? " (and " + (bad - 1) + " more queries; "
+                    + "their objects have an \"error\")" : ""));
+        }
         if (!allFound) {
             throw new CliException(CliException.FAILED, input + ": no route"
                     + (pairs.size() > 1 ? " for some queries (their objects have found: false)" : " from " + from
@@ -242,20 +255,25 @@ final class RouteCommand implements Callable<Integer> {
         return 0;
     }
 
-    private static Map<String, Object> toJson(PlannedPath p, double planningMs) {
+    /** A query's JSON object: the path, or (p null) the error that kept it from being planned. */
+    private static Map<String, Object> toJson(PlannedPath p, String error, double planningMs) {
         Map<String, Object> o = new LinkedHashMap<>();
         List<double[]> points = new ArrayList<>();
-        for (WorldPoint w : p.points()) {
+        boolean found = p != null && p.found();
+        for (WorldPoint w : p == null ? List.<WorldPoint>of() : p.points()) {
             points.add(new double[] {w.x(), w.y()});
         }
-        o.put("found", p.found());
+        o.put("found", found);
         o.put("path", points);
-        o.put("length", p.found() ? p.lengthMeters() : null);
-        o.put("cost", p.found() ? p.lengthMeters() : null);
-        o.put("clearance", p.found() && Double.isFinite(p.clearanceMeters()) ? p.clearanceMeters() : null);
+        o.put("length", found ? p.lengthMeters() : null);
+        o.put("cost", found ? p.lengthMeters() : null);
+        o.put("clearance", found && Double.isFinite(p.clearanceMeters()) ? p.clearanceMeters() : null);
         o.put("planning_ms", planningMs);
-        o.put("start_moved", p.startMovedMeters());
-        o.put("goal_moved", p.goalMovedMeters());
+        o.put("start_moved", p == null ? null : p.startMovedMeters());
+        o.put("goal_moved", p == null ? null : p.goalMovedMeters());
+        if (error != null) {
+            o.put("error", error);
+        }
         return o;
     }
 
@@ -271,6 +289,7 @@ final class RouteCommand implements Callable<Integer> {
         }
     }
 
+    /** The queries of a file: x0, y0, x1, y1 and the line number, a line each. */
     private List<double[]> readQueries(Path file) {
         List<String> lines;
         try {
@@ -291,7 +310,8 @@ final class RouteCommand implements Callable<Integer> {
                 throw new CliException(CliException.DATA, file + ": line " + (i + 1) + ": expected x0,y0,x1,y1 as "
                         + "four finite numbers, got '" + line + "'");
             }
-            pairs.add(v);
+            // the line number rides along, for messages (comments and blank lines are skipped)
+            pairs.add(new double[] {v[0], v[1], v[2], v[3], i + 1});
         }
         if (pairs.isEmpty()) {
             throw new CliException(CliException.DATA, file + ": no queries (expected lines x0,y0,x1,y1)");

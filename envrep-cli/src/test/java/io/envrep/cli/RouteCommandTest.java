@@ -97,6 +97,21 @@ class RouteCommandTest {
         assertEquals(j.get("length").asDouble(), there, 1e-12);
         assertTrue(back >= Math.hypot(3, 1) - 1e-9 && Math.abs(back - there) < 0.1 * there, lines[1]);
 
+        // a query with a point outside the map gets an object with its error; the others are still answered
+        Files.writeString(q, "-1.5,-0.5,1.5,0.5\n# outside\n-1.5,-0.5,50,0\n1.5,0.5,-1.5,-0.5\n");
+        DemoCommandTest.Result some = DemoCommandTest.run("route", SANDBOX, "--radius", "0.2", "--roadmap",
+                g.toString(), "--queries", q.toString());
+        assertEquals(3, some.code(), some.err());
+        assertEquals("envrep: " + q + ": line 3: goal (50.0, 0.0) is outside the map\n", some.err());
+        String[] answered = some.out().split("\n");
+        assertEquals(3, answered.length, some.out());
+        assertEquals(there, new ObjectMapper().readTree(answered[0]).get("length").asDouble());
+        JsonNode failed = new ObjectMapper().readTree(answered[1]);
+        assertEquals("goal (50.0, 0.0) is outside the map", failed.get("error").asText());
+        assertTrue(!failed.get("found").asBoolean() && failed.get("path").isEmpty() && failed.get("length").isNull());
+        assertTrue(new ObjectMapper().readTree(answered[2]).get("found").asBoolean());
+        assertTrue(!new ObjectMapper().readTree(answered[2]).has("error"));
+
         Files.writeString(q, "-1.5,-0.5,1.5,0.5\n-1.5,-0.5,1.5\n");
         DemoCommandTest.Result bad = DemoCommandTest.run("route", SANDBOX, "--radius", "0.2", "--queries", q.toString());
         assertEquals(3, bad.code());
