@@ -20,6 +20,8 @@ public final class PgmCodec {
 
     /** How much of a file {@link #read} reads first, for the header. */
     private static final int HEAD_BYTES = 4096;
+    /** About how many bytes of a streamed raster are read at a time (whole rows, at least one). */
+    private static final int CHUNK_BYTES = 65536;
 
     private PgmCodec() {
     }
@@ -105,9 +107,6 @@ public final class PgmCodec {
      * overwrite it); every other file, and every malformed one, is decoded by {@link #decode} from the whole file,
      * with the same results and messages.
      *
-     * <p>DESIGN NOTE: reading the whole file and then mapping its samples into a new array allocates and fills
-     * the raster twice; the map loader instead maps the samples in this array in place.
-     *
      * @param file   the file
      * @param limits the size limit
      * @return the image
@@ -115,6 +114,52 @@ public final class PgmCodec {
      * @throws MapFormatException if the file is not a valid PGM within the limits
      */
     public static GreyImage read(Path file, ReadLimits limits) throws IOException {
+        return read(file, limits, null);
+    }
+
+    /** Receives the raster of an 8-bit binary PGM a chunk of whole rows at a time, top row first. */
+    @FunctionalInterface
+    public interface RowSink {
+        /**
+         * Takes rows {@code [firstRow, firstRow + rowCount)}, row {@code firstRow + k} at
+         * {@code chunk[k * width]}; the chunk is reused for the next rows.
+         *
+         * @param chunk    the rows' samples, each at most maxval
+         * @param firstRow the first row's index (0 = the top row)
+         * @param rowCount how many rows
+         */
+        void rows(byte[] chunk, int firstRow, int rowCount);
+    }
+
+    /** Chooses, once an 8-bit binary PGM's header is read, whether its raster is streamed. */
+    @FunctionalInterface
+    public interface Streaming {
+        /**
+         * The sink for the rows, or null to read the image whole.
+         *
+         * @param width    columns
+         * @param height   rows
+         * @param maxValue the maxval, at most 255
+         * @return the sink, or null
+         */
+        RowSink sink(int width, int height, int maxValue);
+    }
+
+    /**
+     * Reads a PGM file, as {@link #read(Path, ReadLimits)}; the raster of an 8-bit binary PGM whose header lies in
+     * its first 4096 bytes may instead be streamed: if {@code streaming} gives a sink, the rows go to it in chunks
+     * of about {@value #CHUNK_BYTES} bytes (so that the caller maps them while they are in the cache, not after a
+     * pass through memory), each checked against maxval first, and this returns null.
+     *
+     * @param file      the file
+     * @param limits    the size limit
+     * @param streaming chooses whether to stream, or null to read whole
+     * @return the image, or null if its raster was streamed
+     * @throws IOException        if the file cannot be read
+     * @throws MapFormatException if the file is not a valid PGM within the limits (a streamed raster may have been
+     *                            handed over in part)
+     */
+    public static GreyImage read(Path file, ReadLimits limits, Streaming streaming) throws IOException {
         String source = file.toString();
         try (FileChannel channel = FileChannel.open(file, StandardOpenOption.READ)) {
             long size = channel.size();
@@ -151,6 +196,23 @@ public final class PgmCodec {
             if (size - start < n) {
                 return decodeWhole(channel, head, size, source, limits);
             }
+            RowSink sink = streaming == null ? null : streaming.sink((int) width, (int) height, (int) maxValue);
+            if (sink != null) {
+                int w = (int) width;
+                int h = (int) height;
+                int rowsPerChunk = Math.max(1, Math.min(h, CHUNK_BYTES / w));
+                byte[] chunk = new byte[rowsPerChunk * w];
+                for (int row = 0; row < h; row += rowsPerChunk) {
+                    int count = Math.min(rowsPerChunk, h - row);
+                    long at = start + (long) row * w;
+                    if (readFully(channel, ByteBuffer.wrap(chunk, 0, count * w), at) < count * w) {
+                        throw new MapFormatException(source + ": truncated raster: the file shrank while it was read");
+                    }
+                    checkSamples(chunk, count * w, maxValue, at, source);
+                    sink.rows(chunk, row, count);
+                }
+                return null;
+            }
             byte[] raster = new byte[n];
             int fromHead = Math.min(n, head.length - start);
             System.arraycopy(head, start, raster, 0, fromHead);
@@ -158,15 +220,20 @@ public final class PgmCodec {
                     < n - fromHead) {
                 throw new MapFormatException(source + ": truncated raster: the file shrank while it was read");
             }
-            if (maxValue < 255) {
-                for (int i = 0; i < n; i++) {
-                    if ((raster[i] & 0xFF) > maxValue) {
-                        throw new MapFormatException(source + ": byte " + (start + i) + ": sample "
-                                + (raster[i] & 0xFF) + " exceeds maxval " + maxValue);
-                    }
+            checkSamples(raster, n, maxValue, start, source);
+            return new GreyImage((int) width, (int) height, (int) maxValue, null, raster, 0, null);
+        }
+    }
+
+    /** Refuses a sample above maxval among the first {@code length} bytes, which lie at {@code at} in the file. */
+    private static void checkSamples(byte[] samples, int length, long maxValue, long at, String source) {
+        if (maxValue < 255) {
+            for (int i = 0; i < length; i++) {
+                if ((samples[i] & 0xFF) > maxValue) {
+                    throw new MapFormatException(source + ": byte " + (at + i) + ": sample " + (samples[i] & 0xFF)
+                            + " exceeds maxval " + maxValue);
                 }
             }
-            return new GreyImage((int) width, (int) height, (int) maxValue, null, raster, 0, null);
         }
     }
 

@@ -230,10 +230,74 @@ public final class RosMap {
         if (!Files.isRegularFile(image)) {
             throw new MapFormatException(yaml + ": image '" + m.image() + "' not found (looked for " + image + ")");
         }
-        GreyImage img = readImage(image, options.limits());
-        GridGeometry g = new GridGeometry(img.height(), img.width(), m.resolution(), m.origin());
-        // toValues writes only -1..100: valid by construction
-        return new Loaded(GridAccess.factory().values(g, toValues(img, m, options.rule())), m);
+        StreamedRows streamed = new StreamedRows(m, options.rule());
+        GreyImage img = readImage(image, options.limits(), streamed);
+        byte[] values = img == null ? streamed.values : toValues(img, m, options.rule());
+        GridGeometry g = img == null ? new GridGeometry(streamed.height, streamed.width, m.resolution(), m.origin())
+                : new GridGeometry(img.height(), img.width(), m.resolution(), m.origin());
+        // the tables hold only -1..100: valid by construction
+        return new Loaded(GridAccess.factory().values(g, values), m);
+    }
+
+    /**
+     * Maps an 8-bit PGM's rows as they are read into their place in the grid (flipped: the image's top row is the
+     * grid's last), when the grey-value table has at most three runs (trinary maps; scale maps with no grey value
+     * between the thresholds).
+     *
+     * <p>DESIGN NOTE: this replaced reading the raster whole and then mapping it in place, a second pass over
+     * 1.7 MB that no longer fitted the cache: the warehouse map in 0.318 against 0.342 ms (medians of 30 rounds of
+     * 300 loads in one JVM, the old code in two class loaders, before and after; the file's bytes alone 0.164 ms),
+     * on a 2-core AMD EPYC VM. In a prototype, chunks of 16 rows (16 KB) were slower, 256 rows no faster than 64.
+     */
+    private static final class StreamedRows implements PgmCodec.Streaming {
+        private final Metadata metadata;
+        private final ThresholdRule rule;
+        private byte[] values;
+        private int width;
+        private int height;
+
+        StreamedRows(Metadata metadata, ThresholdRule rule) {
+            this.metadata = metadata;
+            this.rule = rule;
+        }
+
+        @Override
+        public PgmCodec.RowSink sink(int w, int h, int maxValue) {
+            ByteRuns runs = ByteRuns.of(byteTable(greyTable(maxValue, metadata, rule), maxValue));
+            if (runs == null) {
+                return null;
+            }
+            width = w;
+            height = h;
+            byte[] out = new byte[w * h];
+            values = out;
+            return (chunk, first, count) -> {
+                for (int k = 0; k < count; k++) {
+                    runs.apply(chunk, k * w, out, (h - 1 - first - k) * w, w);
+                }
+            };
+        }
+    }
+
+    /** The occupancy value of every grey value {@code 0..maxValue} without alpha. */
+    private static byte[] greyTable(int maxValue, Metadata m, ThresholdRule rule) {
+        byte[] table = new byte[maxValue + 1];
+        for (int v = 0; v <= maxValue; v++) {
+            table[v] = valueOf(v, false, maxValue, m, rule);
+        }
+        return table;
+    }
+
+    /**
+     * A grey table of an 8-bit image over all 256 byte values: samples above maxval are refused by the decoder, so
+     * the entries above it only continue the last run.
+     */
+    private static byte[] byteTable(byte[] table, int maxValue) {
+        byte[] full = new byte[256];
+        for (int v = 0; v < 256; v++) {
+            full[v] = table[Math.min(v, maxValue)];
+        }
+        return full;
     }
 
     /**
@@ -442,10 +506,12 @@ public final class RosMap {
         }
     }
 
-    private static GreyImage readImage(Path image, ReadLimits limits) throws IOException {
+    /** The image, or null if it was a PGM whose rows went to {@code streaming}. */
+    private static GreyImage readImage(Path image, ReadLimits limits, PgmCodec.Streaming streaming)
+            throws IOException {
         String name = image.getFileName().toString().toLowerCase(Locale.ROOT);
         if (name.endsWith(".pgm")) {
-            return PgmCodec.read(image, limits);
+            return PgmCodec.read(image, limits, streaming);
         }
         try (ImageInputStream in = ImageIO.createImageInputStream(image.toFile())) {
             Iterator<ImageReader> readers = in == null ? null : ImageIO.getImageReaders(in);
@@ -524,37 +590,12 @@ public final class RosMap {
         if (img.alpha() == null && img.maxValue() <= 1023) {
             // DESIGN NOTE: at most 1024 distinct grey values: decide each once and look pixels up (the warehouse
             // map loaded 27x slower than reading its bytes with the per-pixel arithmetic below).
-            byte[] table = new byte[img.maxValue() + 1];
-            for (int v = 0; v <= img.maxValue(); v++) {
-                table[v] = valueOf(v, false, max, m, rule);
-            }
+            byte[] table = greyTable(img.maxValue(), m, rule);
             if (img.bytes() != null) {
-                // 8-bit samples in the file's bytes: a table of at most three runs (trinary maps; scale maps too
-                // when no grey value falls between the thresholds) maps eight pixels at a time. Samples above
-                // maxval were refused by the decoder, so the entries above it only continue the last run.
-                byte[] full = new byte[256];
-                for (int v = 0; v < 256; v++) {
-                    full[v] = table[Math.min(v, img.maxValue())];
-                }
-                ByteRuns runs = ByteRuns.of(full);
+                // 8-bit samples in the file's bytes: a table of at most three runs maps eight pixels at a time
+                ByteRuns runs = ByteRuns.of(byteTable(table, img.maxValue()));
                 if (runs != null) {
                     byte[] b = img.bytes();
-                    if (img.offset() == 0 && b.length == w * h) {
-                        // the raster was read into an array of its own (PgmCodec.read): map it in place, swapping
-                        // the rows of each pair as they are mapped
-                        byte[] row = new byte[w];
-                        for (int j = 0; j < h / 2; j++) {
-                            int top = j * w;
-                            int bottom = (h - 1 - j) * w;
-                            System.arraycopy(b, top, row, 0, w);
-                            runs.apply(b, bottom, b, top, w);
-                            runs.apply(row, 0, b, bottom, w);
-                        }
-                        if (h % 2 == 1) {
-                            runs.apply(b, (h / 2) * w, b, (h / 2) * w, w);
-                        }
-                        return b;
-                    }
                     byte[] out = new byte[w * h];
                     for (int j = 0; j < h; j++) {
                         runs.apply(b, img.offset() + j * w, out, (h - 1 - j) * w, w);

@@ -46,8 +46,33 @@ class PgmCodecTest {
         Path p = dir.resolve("m.pgm");
         Files.write(p, file);
         ReadLimits limits = ReadLimits.defaults();
-        assertEquals(outcome(() -> PgmCodec.decode(Files.readAllBytes(p), p.toString(), limits)),
-                outcome(() -> PgmCodec.read(p, limits)), what);
+        String decoded = outcome(() -> PgmCodec.decode(Files.readAllBytes(p), p.toString(), limits));
+        assertEquals(decoded, outcome(() -> PgmCodec.read(p, limits)), what);
+        assertEquals(decoded, outcome(() -> streamed(p, limits)), what + ", streamed");
+    }
+
+    /**
+     * The image as streamed rows put together (chunks of up to 65536 bytes of whole rows, handed over in order), or
+     * as read whole when the file is not streamed.
+     */
+    private static GreyImage streamed(Path p, ReadLimits limits) throws IOException {
+        GreyImage[] built = new GreyImage[1];
+        int[] next = new int[1];
+        GreyImage whole = PgmCodec.read(p, limits, (w, h, maxValue) -> {
+            byte[] raster = new byte[w * h];
+            built[0] = new GreyImage(w, h, maxValue, null, raster, 0, null);
+            return (chunk, first, count) -> {
+                assertEquals(next[0], first, "rows in order");
+                assertEquals(Math.min(Math.max(1, 65536 / w), h - first), count, "whole chunks, the last short");
+                System.arraycopy(chunk, 0, raster, first * w, count * w);
+                next[0] = first + count;
+            };
+        });
+        if (whole != null) {
+            return whole;
+        }
+        assertEquals(built[0].height(), next[0], "every row");
+        return built[0];
     }
 
     private static byte[] pgm(String header, byte[] raster) {
@@ -101,5 +126,16 @@ class PgmCodecTest {
             new Random(shift + 10L).nextBytes(raster);
             assertReadEqualsDecode(pgm(header, raster), "shift " + shift);
         }
+        // rasters of several chunks: 65536 / 300 = 218 rows each, the last one short; a bad sample in the third
+        Random random = new Random(65536L);
+        byte[] big = new byte[300 * 700];
+        random.nextBytes(big);
+        assertReadEqualsDecode(pgm("P5 300 700 255\n", big), "several chunks");
+        for (int i = 0; i < big.length; i++) {
+            big[i] = (byte) random.nextInt(101);
+        }
+        big[300 * 500 + 17] = (byte) 101;
+        assertReadEqualsDecode(pgm("P5 300 700 100\n", big), "a bad sample in the third chunk");
+        assertReadEqualsDecode(pgm("P5 70000 1 255\n", new byte[70000]), "a row longer than a chunk");
     }
 }
