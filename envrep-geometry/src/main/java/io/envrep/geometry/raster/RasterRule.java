@@ -23,8 +23,10 @@ public enum RasterRule {
      */
     ANY,
     /**
-     * Cells whose closed square lies entirely inside a polygon: the CENTER cells, minus those next to the boundary
-     * whose square the polygon does not cover (tested exactly with JTS). A subset of CENTER.
+     * Cells whose closed square lies entirely inside the polygons' union: the CENTER cells, minus those next to
+     * the boundary whose square the union does not cover (tested exactly, as JTS's {@code covers} would answer: no
+     * boundary edge meets the open square, by JTS's robust orientation predicate, and its centre is interior).
+     * A subset of CENTER.
      */
     ALL
 }

@@ -120,6 +120,43 @@ class PolygonRasterizerTest {
         }
     }
 
+    /**
+     * ALL equals its definition, cell by cell: a CENTER cell whose closed square the union of the polygons covers
+     * (JTS's relate-based covers as the oracle), on seeded random pairs of overlapping polygons, half of them with
+     * vertices on a lattice of a quarter cell (edges along cell edges and through corners), some grids rotated.
+     */
+    @Test
+    void all_equalsCenterCellsWhoseSquareTheUnionCovers() {
+        Random random = new Random(20261224L);
+        PolygonRasterizer allRule = PolygonRasterizer.of(new PolygonRasterizer.Options(RasterRule.ALL,
+                CenterArithmetic.STANDARD));
+        int cells = 0;
+        for (int k = 0; k < 30; k++) {
+            GridGeometry g = new GridGeometry(24, 24, 0.1, k % 4 == 0 ? new Pose2D(0.2, -0.3, 0.5)
+                    : Pose2D.ofPosition(0, 0));
+            boolean lattice = k % 2 == 0;
+            org.locationtech.jts.geom.Geometry two = F.createMultiPolygon(new Polygon[] {
+                randomPolygon(random, 1.0, 1.2, 0.9, lattice), randomPolygon(random, 1.5, 1.1, 0.9, lattice)});
+            org.locationtech.jts.geom.Geometry union = two.union();
+            OccupancyGrid center = PolygonRasterizer.rasterize(two, g);
+            OccupancyGrid all = allRule.apply(two, g);
+            for (int r = 0; r < 24; r++) {
+                for (int c = 0; c < 24; c++) {
+                    Coordinate[] q = new Coordinate[5];
+                    double[][] corners = {{c, r}, {c + 1, r}, {c + 1, r + 1}, {c, r + 1}, {c, r}};
+                    for (int m = 0; m < 5; m++) {
+                        WorldPoint w = g.gridToWorld(corners[m][0] * 0.1, corners[m][1] * 0.1);
+                        q[m] = new Coordinate(w.x(), w.y());
+                    }
+                    boolean expected = center.isOccupied(r, c) && union.covers(F.createPolygon(q));
+                    assertEquals(expected, all.isOccupied(r, c), "polygons " + k + " at " + r + ", " + c);
+                    cells += expected ? 1 : 0;
+                }
+            }
+        }
+        assertTrue(cells > 1000, "ALL cells: " + cells);
+    }
+
     @Test
     void any_marksTheCellsALinePassesThrough() {
         GridGeometry g = GridGeometry.of(10, 10, 1.0);
