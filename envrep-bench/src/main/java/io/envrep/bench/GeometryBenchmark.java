@@ -2,9 +2,12 @@ package io.envrep.bench;
 
 import io.envrep.core.grid.GridGeometry;
 import io.envrep.core.grid.OccupancyGrid;
+import io.envrep.geometry.raster.CenterArithmetic;
 import io.envrep.geometry.raster.PolygonRasterizer;
+import io.envrep.geometry.raster.RasterRule;
 import io.envrep.geometry.segment.GeometricMap;
 import io.envrep.geometry.segment.SegmentDistances;
+import io.envrep.geometry.vector.GridVectorizer;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Random;
@@ -28,7 +31,7 @@ import org.openjdk.jmh.annotations.Warmup;
 /**
  * Geometry benchmarks: rasterising 10 star polygons of 1000 vertices each into a 1000 x 1000 grid (scanline against
  * the seed's per-cell point-in-polygon, here on a 250 x 250 grid over the same area because it is O(cells x
- * vertices)), and nearest-segment queries on 10 000 segments (STRtree against brute force). The polygons are
+ * vertices); the ANY and ALL rules), vectorising that raster back into polygons, and nearest-segment queries on 10 000 segments (STRtree against brute force). The polygons are
  * {@link GeometryInputs#stars}; the peers script rasterises the same polygons with OpenCV's {@code fillPoly}.
  */
 @State(Scope.Benchmark)
@@ -40,6 +43,7 @@ import org.openjdk.jmh.annotations.Warmup;
 public class GeometryBenchmark {
 
     private Geometry polygons;
+    private OccupancyGrid center;
     private GridGeometry grid;
     private GridGeometry coarse;
     private GeometricMap map;
@@ -53,6 +57,7 @@ public class GeometryBenchmark {
         Random random = new Random(GeometryInputs.SEED);
         polygons = GeometryInputs.stars(random);
         grid = GeometryInputs.grid();
+        center = PolygonRasterizer.rasterize(polygons, grid);
         coarse = GridGeometry.of(250, 250, 0.2);
         List<Geometry> lines = new ArrayList<>();
         segments = new ArrayList<>();
@@ -77,6 +82,38 @@ public class GeometryBenchmark {
     @Benchmark
     public OccupancyGrid rasterizeScanline() {
         return PolygonRasterizer.rasterize(polygons, grid);
+    }
+
+    /**
+     * The ANY rule (CENTER plus every cell the boundaries pass through), the same polygons and grid.
+     *
+     * @return the grid
+     */
+    @Benchmark
+    public OccupancyGrid rasterizeAny() {
+        return PolygonRasterizer.of(new PolygonRasterizer.Options(RasterRule.ANY, CenterArithmetic.STANDARD))
+                .apply(polygons, grid);
+    }
+
+    /**
+     * The ALL rule (CENTER cells whose closed square the polygons' union covers), the same polygons and grid.
+     *
+     * @return the grid
+     */
+    @Benchmark
+    public OccupancyGrid rasterizeAll() {
+        return PolygonRasterizer.of(new PolygonRasterizer.Options(RasterRule.ALL, CenterArithmetic.STANDARD))
+                .apply(polygons, grid);
+    }
+
+    /**
+     * Vectorising the CENTER raster of the polygons back into polygons with holes, exactly (no simplification).
+     *
+     * @return the outline
+     */
+    @Benchmark
+    public Geometry vectorizeCenter() {
+        return GridVectorizer.vectorize(center);
     }
 
     /**

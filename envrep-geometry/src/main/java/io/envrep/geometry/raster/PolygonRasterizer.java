@@ -9,16 +9,11 @@ import io.envrep.geometry.internal.ScanlineKernel;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
-import org.locationtech.jts.algorithm.Orientation;
-import org.locationtech.jts.algorithm.locate.IndexedPointInAreaLocator;
 import org.locationtech.jts.geom.Coordinate;
-import org.locationtech.jts.geom.Envelope;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.GeometryCollection;
 import org.locationtech.jts.geom.LineString;
-import org.locationtech.jts.geom.Location;
 import org.locationtech.jts.geom.Polygon;
-import org.locationtech.jts.index.strtree.STRtree;
 
 /**
  * Rasterises polygonal JTS geometry (a {@link Polygon}, a {@code MultiPolygon}, or a collection of them) into an
@@ -181,21 +176,8 @@ public final class PolygonRasterizer {
             }
             return;
         }
-        // ALL: CENTER cells away from the boundary are inside; next to it, test the closed square exactly: it lies
-        // in the union U of the polygons iff no edge of U's boundary meets the open square and the square's centre
-        // is interior to U (a valid polygon has exterior points next to each boundary point, so a boundary point in
-        // the open square means exterior points in it, and without one the open square lies in one component).
-        // The edges are tested with JTS's robust orientation predicate on the square's corners by gridToWorld, so
-        // this answers as JTS's covers would, which took 10-100x longer (a full relate whenever the boundary
-        // touched a square).
-        Geometry union = org.locationtech.jts.operation.union.UnaryUnionOp.union(new ArrayList<Geometry>(polygons));
-        STRtree edges = new STRtree();
-        for (Coordinate[] ring : rings(union)) {
-            for (int k = 0; k + 1 < ring.length; k++) {
-                edges.insert(new Envelope(ring[k], ring[k + 1]), new Coordinate[] {ring[k], ring[k + 1]});
-            }
-        }
-        IndexedPointInAreaLocator inside = new IndexedPointInAreaLocator(union);
+        // ALL: CENTER cells away from the boundary are inside; next to it, test the closed square exactly
+        SquareCover cover = new SquareCover(polygons, false);
         Coordinate[] square = new Coordinate[4];
         for (int r = 0; r < rows; r++) {
             for (int c = 0; c < cols; c++) {
@@ -203,70 +185,16 @@ public final class PolygonRasterizer {
                 if (center[i] != occupied) {
                     continue;
                 }
-                if (!nearBoundary(boundary, rows, cols, r, c) || covered(square(g, r, c, square), edges, inside,
-                        g.gridToWorld((c + 0.5) * res, (r + 0.5) * res))) {
+                if (!nearBoundary(boundary, rows, cols, r, c)) {
+                    codes[i] = occupied;
+                    continue;
+                }
+                WorldPoint mid = g.gridToWorld((c + 0.5) * res, (r + 0.5) * res);
+                if (cover.covers(square(g, r, c, square), new Coordinate(mid.x(), mid.y()))) {
                     codes[i] = occupied;
                 }
             }
         }
-    }
-
-    /** The coordinates of every ring of a polygonal geometry. */
-    private static List<Coordinate[]> rings(Geometry polygonal) {
-        List<Coordinate[]> rings = new ArrayList<>();
-        for (int k = 0; k < polygonal.getNumGeometries(); k++) {
-            Geometry part = polygonal.getGeometryN(k);
-            if (part instanceof Polygon) {
-                Polygon p = (Polygon) part;
-                rings.add(p.getExteriorRing().getCoordinates());
-                for (int h = 0; h < p.getNumInteriorRing(); h++) {
-                    rings.add(p.getInteriorRingN(h).getCoordinates());
-                }
-            } else if (part != polygonal) {
-                rings.addAll(rings(part));
-            }
-        }
-        return rings;
-    }
-
-    /**
-     * Whether a closed square (corners counterclockwise) lies in a polygonal set: no edge of its boundary meets the
-     * open square, and the centre is interior.
-     */
-    private static boolean covered(Coordinate[] square, STRtree edges, IndexedPointInAreaLocator inside,
-            WorldPoint centre) {
-        Envelope box = new Envelope(square[0], square[2]);
-        box.expandToInclude(square[1]);
-        box.expandToInclude(square[3]);
-        boolean[] meets = new boolean[1];
-        edges.query(box, item -> {
-            Coordinate[] e = (Coordinate[]) item;
-            meets[0] |= !meets[0] && meetsOpen(square, e[0], e[1]);
-        });
-        return !meets[0] && inside.locate(new Coordinate(centre.x(), centre.y())) == Location.INTERIOR;
-    }
-
-    /**
-     * Whether segment ab meets the open convex quadrilateral q (counterclockwise): by separating axes, they are
-     * disjoint iff both ends lie on or outside the line of an edge of q, or all of q's corners lie on one closed
-     * side of ab's line.
-     */
-    private static boolean meetsOpen(Coordinate[] q, Coordinate a, Coordinate b) {
-        for (int k = 0; k < 4; k++) {
-            Coordinate p0 = q[k];
-            Coordinate p1 = q[(k + 1) & 3];
-            if (Orientation.index(p0, p1, a) <= 0 && Orientation.index(p0, p1, b) <= 0) {
-                return false;
-            }
-        }
-        boolean left = false;
-        boolean right = false;
-        for (Coordinate corner : q) {
-            int side = Orientation.index(a, b, corner);
-            left |= side > 0;
-            right |= side < 0;
-        }
-        return left && right;
     }
 
     /**

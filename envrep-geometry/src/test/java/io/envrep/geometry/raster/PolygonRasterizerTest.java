@@ -155,6 +155,21 @@ class PolygonRasterizerTest {
             }
         }
         assertTrue(cells > 1000, "ALL cells: " + cells);
+        // two boxes 0.01 m apart whose edges both cross the cells of column 1 (x in [0.1, 0.2]), the first holding
+        // their centres: not covered; and a box over both, which covers column 1 again
+        GridGeometry g = GridGeometry.of(10, 5, 0.1);
+        Polygon left = box(0, 0, 0.16, 1);
+        Polygon right = box(0.17, 0, 0.3, 1);
+        OccupancyGrid apart = allRule.apply(F.createMultiPolygon(new Polygon[] {left, right}), g);
+        assertTrue(apart.isOccupied(5, 0) && !apart.isOccupied(5, 1));
+        OccupancyGrid over = allRule.apply(F.createMultiPolygon(new Polygon[] {left, right, box(0.05, 0.25, 0.35,
+            0.75)}), g);
+        assertTrue(over.isOccupied(5, 1) && over.isOccupied(5, 2) && !over.isOccupied(1, 1) && over.isOccupied(1, 0));
+    }
+
+    private static Polygon box(double x0, double y0, double x1, double y1) {
+        return F.createPolygon(new Coordinate[] {new Coordinate(x0, y0), new Coordinate(x1, y0), new Coordinate(x1,
+            y1), new Coordinate(x0, y1), new Coordinate(x0, y0)});
     }
 
     @Test
