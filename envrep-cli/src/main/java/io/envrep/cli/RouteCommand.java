@@ -62,7 +62,8 @@ final class RouteCommand implements Callable<Integer> {
 
     @Option(names = "--algorithm", paramLabel = "NAME",
             description = "graphs: dijkstra (default), a_star (Euclidean heuristic; needs weights >= lengths), "
-                    + "bidirectional_dijkstra or contraction_hierarchy")
+                    + "bidirectional_dijkstra or contraction_hierarchy (which first computes the hierarchy: seconds "
+                    + "on graphs of thousands of places, so it pays off only in the library, over many queries)")
     private TopologicalMap.Algorithm algorithm;
 
     @Option(names = "--radius", paramLabel = "METRES", description = "maps: the robot radius in metres (required)")

@@ -34,8 +34,12 @@ public final class TopologicalMap {
         /** Dijkstra from both ends at once. */
         BIDIRECTIONAL_DIJKSTRA,
         /**
-         * Bidirectional Dijkstra on a contraction hierarchy (JGraphT's), for large maps queried often: the
-         * hierarchy is computed on the first such query (about O(V log V) for road-like graphs) and kept.
+         * Bidirectional Dijkstra on a contraction hierarchy (JGraphT's), for maps queried very often: the hierarchy
+         * is computed on the first such query and kept. That precomputation is slow on grid-like graphs, and grows
+         * faster than the graph: {@code LatticeRoutingBenchmark} (square lattices with random weights) took 0.66, 4.7
+         * and 51 s for 900, 2 500 and 10 000 places (a 2-core AMD EPYC VM, JGraphT 1.5.3, one thread), against
+         * 2-20 ms for one Dijkstra query, so it pays off only after thousands of queries on one map. Roadmaps from {@code VoronoiRoadmap} have tens to
+         * hundreds of places.
          */
         CONTRACTION_HIERARCHY
     }
