@@ -41,6 +41,21 @@ final class AtomicOutputs {
         return this;
     }
 
+    /** What went wrong, in words, without the exception's class or the temporary file's name. */
+    private static String reason(IOException ex) {
+        if (ex instanceof java.nio.file.AccessDeniedException) {
+            return "permission denied";
+        }
+        if (ex instanceof java.nio.file.NoSuchFileException) {
+            return "no such file or folder, or the folder does not take new files";
+        }
+        if (ex instanceof java.nio.file.FileSystemException && ((java.nio.file.FileSystemException) ex).getReason()
+                != null) {
+            return ((java.nio.file.FileSystemException) ex).getReason();
+        }
+        return ex.getMessage() != null ? ex.getMessage() : ex.getClass().getSimpleName();
+    }
+
     /**
      * Writes every output, then renames them into place.
      *
@@ -59,9 +74,11 @@ final class AtomicOutputs {
             }
         }
         Map<Path, Path> temps = new LinkedHashMap<>();
+        Path writing = null;
         try {
             for (Map.Entry<Path, Content> e : outputs.entrySet()) {
                 Path target = e.getKey();
+                writing = target;
                 Path dir = target.toAbsolutePath().getParent();
                 Path temp = newTemporaryFile(dir, "." + target.getFileName());
                 temps.put(target, temp);
@@ -69,10 +86,12 @@ final class AtomicOutputs {
                     e.getValue().writeTo(out);
                 }
             }
+            writing = null;
             return renameAll(temps);
         } catch (IOException ex) {
             deleteTemps(temps);
-            throw new CliException(CliException.FAILED, "cannot write output: " + ex, ex);
+            throw new CliException(CliException.FAILED, (writing == null ? "cannot put the outputs in place: "
+                    : writing + ": cannot write: ") + reason(ex), ex);
         } catch (RuntimeException | Error ex) {
             // a writer refused its data (for example a picture too large): leave nothing behind either
             deleteTemps(temps);

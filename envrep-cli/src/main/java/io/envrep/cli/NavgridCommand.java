@@ -2,7 +2,6 @@ package io.envrep.cli;
 
 import io.envrep.core.grid.GridGeometry;
 import io.envrep.core.grid.OccupancyGrid;
-import io.envrep.core.grid.Pose2D;
 import io.envrep.geometry.io.GeometryFiles;
 import io.envrep.geometry.segment.GeometricMap;
 import io.envrep.graph.io.PathPlannerNavGrid;
@@ -82,15 +81,19 @@ final class NavgridCommand implements Callable<Integer> {
             }
             Geometry g;
             try {
-                g = GeometryFiles.read(input, false);
+                // an empty geometry (what an all-free map vectorises to) leaves every node in the field free
+                g = GeometryFiles.read(input, false, true);
             } catch (NoSuchFileException e) {
                 throw new CliException(CliException.FAILED, input + ": no such file");
             } catch (IOException e) {
                 throw new CliException(CliException.FAILED, input + ": cannot read: " + e.getMessage(), e);
             }
-            GeometricMap obstacles = MapFiles.onMap(input, () -> GeometricMap.of(g));
-            Envelope env = g.getEnvelopeInternal();
-            warnOutside(env.getMinX(), env.getMinY(), env.getMaxX(), env.getMaxY(), size, "geometry");
+            GeometricMap obstacles = g.isEmpty() ? null : MapFiles.onMap(input, () -> GeometricMap.of(g));
+            if (!g.isEmpty()) {
+                Envelope env = g.getEnvelopeInternal();
+                warnOutside(env.getMinX(), env.getMinY(), env.getMaxX(), env.getMaxY(), size, "geometry",
+                        "has no nodes (obstacles there still count within the radius of the field)");
+            }
             // exact: a node is an obstacle if a point of its closed square is within the radius of an obstacle (or
             // touches one), or if it reaches beyond the field
             double[] extent = size;
@@ -100,7 +103,7 @@ final class NavgridCommand implements Callable<Integer> {
                 if (node.getMaxX() > extent[0] + 1e-9 * nodeSize || node.getMaxY() > extent[1] + 1e-9 * nodeSize) {
                     return true;
                 }
-                double d = obstacles.distance(node);
+                double d = obstacles == null ? Double.POSITIVE_INFINITY : obstacles.distance(node);
                 return d == 0 || d < radius;
             }));
             inputs = List.of(input);
@@ -128,7 +131,7 @@ final class NavgridCommand implements Callable<Integer> {
                 }
                 size = new double[] {maxX, maxY};
             }
-            warnOutside(minX, minY, maxX, maxY, size, "map");
+            warnOutside(minX, minY, maxX, maxY, size, "map", "is left out");
             double[] extent = size;
             nav = MapFiles.onMap(input, () -> PathPlannerNavGrid.of(grid, radius, nodeSize, extent[0], extent[1]));
         }
@@ -144,13 +147,14 @@ final class NavgridCommand implements Callable<Integer> {
      * PathPlanner's field starts at (0, 0): says so on stderr when part of the input falls outside it (most ROS maps
      * have a negative origin), rather than leave it out silently.
      */
-    private void warnOutside(double minX, double minY, double maxX, double maxY, double[] size, String what) {
+    private void warnOutside(double minX, double minY, double maxX, double maxY, double[] size, String what,
+            String outcome) {
         double slack = 1e-9 * Math.max(1, Math.max(Math.abs(maxX), Math.abs(maxY)));
         if (minX < -slack || minY < -slack || maxX > size[0] + slack || maxY > size[1] + slack) {
             PrintWriter err = spec.commandLine().getErr();
             err.println(String.format(java.util.Locale.ROOT, "envrep: warning: %s: the %s spans x %.3f to %.3f m "
-                    + "and y %.3f to %.3f m; the part outside the PathPlanner field [0, %.3f] x [0, %.3f] m is "
-                    + "left out", input, what, minX, maxX, minY, maxY, size[0], size[1]));
+                    + "and y %.3f to %.3f m; the part outside the PathPlanner field [0, %.3f] x [0, %.3f] m %s",
+                    input, what, minX, maxX, minY, maxY, size[0], size[1], outcome));
             err.flush();
         }
     }

@@ -245,8 +245,9 @@ final class RouteCommand implements Callable<Integer> {
         }
         out.flush();
         if (firstBad != null) {
-            throw new CliException(CliException.DATA, firstBad + (bad > 1 ? " (and " + (bad - 1) + " more queries; "
-                    + "their objects have an \"error\")" : ""));
+            throw new CliException(CliException.DATA, firstBad + (bad > 1 ? " (and " + (bad - 1) + " more "
+                    + (bad > 2 ? "queries with an \"error\" in their objects" : "query with an \"error\" in its object")
+                    + ")" : ""));
         }
         if (!allFound) {
             throw new CliException(CliException.FAILED, input + ": no route"

@@ -172,6 +172,26 @@ class RouteCommandTest {
             }
         }
         assertEquals("", p.err());
+        // no obstacles at all (what an all-free map vectorises to): every node free
+        Path none = dir.resolve("none.wkt");
+        Files.writeString(none, "POLYGON EMPTY");
+        Path out3 = dir.resolve("none.json");
+        DemoCommandTest.Result free = DemoCommandTest.run("navgrid", none.toString(), "--radius", "0.3", "--field",
+                "1,1", "--out", out3.toString());
+        assertEquals(0, free.code(), free.err());
+        assertEquals("[[false,false,false,false,false],[false,false,false,false,false],[false,false,false,false,"
+                + "false],[false,false,false,false,false],[false,false,false,false,false]]",
+                new ObjectMapper().readTree(Files.readString(out3)).get("grid").toString());
+        // an output that cannot be written: one line naming it, exit 1
+        if (Files.isDirectory(Path.of("/proc"))) {
+            DemoCommandTest.Result unwritable = DemoCommandTest.run("navgrid", none.toString(), "--radius", "0.3",
+                    "--field", "1,1", "--out", "/proc/envrep-navgrid.json");
+            assertEquals(1, unwritable.code(), unwritable.err());
+            assertTrue(unwritable.err().startsWith("envrep: /proc/envrep-navgrid.json: cannot write: ")
+                    && unwritable.err().indexOf('\n') == unwritable.err().length() - 1
+                    && !unwritable.err().contains("Exception") && !unwritable.err().contains(".tmp"),
+                    unwritable.err());
+        }
         assertEquals(2, DemoCommandTest.run("navgrid", wkt.toString(), "--radius", "0.3", "--out",
                 dir.resolve("p3.json").toString()).code(), "geometry needs --field");
     }

@@ -582,7 +582,7 @@ public final class RosMap {
         return new GreyImage(w, h, 765, samples, null, 0, alpha);
     }
 
-    /** The occupancy values, row 0 at the bottom; may map an image's own raster in place and return it. */
+    /** The occupancy values of a decoded image, row 0 at the bottom, in a new array. */
     private static byte[] toValues(GreyImage img, Metadata m, ThresholdRule rule) {
         int w = img.width();
         int h = img.height();

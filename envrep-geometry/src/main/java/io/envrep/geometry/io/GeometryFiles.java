@@ -1,10 +1,16 @@
 package io.envrep.geometry.io;
 
+import com.fasterxml.jackson.core.JsonParser;
 import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.databind.DeserializationFeature;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import java.io.IOException;
 import java.io.StringReader;
+import java.nio.ByteBuffer;
+import java.nio.charset.CharacterCodingException;
+import java.nio.charset.CharsetDecoder;
+import java.nio.charset.CodingErrorAction;
 import java.io.Writer;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
@@ -16,6 +22,7 @@ import java.util.Objects;
 import java.util.Optional;
 import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.Geometry;
+import org.locationtech.jts.geom.GeometryCollection;
 import org.locationtech.jts.geom.GeometryFactory;
 import org.locationtech.jts.geom.PrecisionModel;
 import org.locationtech.jts.geom.util.GeometryFixer;
@@ -37,7 +44,13 @@ import org.locationtech.jts.operation.valid.TopologyValidationError;
  */
 public final class GeometryFiles {
 
-    private static final ObjectMapper JSON = new ObjectMapper();
+    /** Text after the GeoJSON value is refused, as after a WKT geometry. */
+    private static final ObjectMapper JSON = new ObjectMapper().enable(
+            DeserializationFeature.FAIL_ON_TRAILING_TOKENS).enable(JsonParser.Feature.STRICT_DUPLICATE_DETECTION);
+    private static final java.util.Set<String> GEOMETRY_TYPES = java.util.Set.of("Point", "MultiPoint",
+            "LineString", "MultiLineString", "Polygon", "MultiPolygon");
+    /** How deep collections may nest. */
+    private static final int MAX_DEPTH = 100;
 
     private GeometryFiles() {
     }
@@ -68,23 +81,64 @@ public final class GeometryFiles {
      * @throws IllegalArgumentException as {@link #read(Path, boolean)}
      */
     public static Geometry read(Path path, boolean repair, boolean emptyAllowed) throws IOException {
-        String text = Files.readString(path, StandardCharsets.UTF_8);
         String name = path.getFileName().toString().toLowerCase(Locale.ROOT);
         boolean wkt = name.endsWith(".wkt");
         if (!wkt && !name.endsWith(".geojson") && !name.endsWith(".json")) {
             throw new IllegalArgumentException(path + ": unknown geometry format; expected .wkt or .geojson");
         }
+        String text = utf8(Files.readAllBytes(path), path);
         String format = wkt ? "WKT" : "GeoJSON";
         Geometry g;
         try {
             g = wkt ? readWkt(text) : readGeoJson(text);
+            requireDepth(g, path);
         } catch (ParseException e) {
             throw new IllegalArgumentException(path + ": malformed " + format + ": " + e.getMessage().replace('\n', ' '));
+        } catch (StackOverflowError e) {
+            // the JTS readers recurse once a nesting level
+            throw new IllegalArgumentException(path + ": " + format + " nested too deeply to read; expected at most "
+                    + MAX_DEPTH + " levels of collections");
+        } catch (IllegalArgumentException e) {
+            throw e.getMessage() != null && e.getMessage().startsWith(path + ": ") ? e
+                    : new IllegalArgumentException(path + ": malformed " + format + ": " + e.getMessage());
         } catch (RuntimeException e) {
             // the readers throw illegal-argument, class-cast and similar exceptions on text of the wrong shape
             throw new IllegalArgumentException(path + ": malformed " + format + ": " + e.getMessage());
         }
         return emptyAllowed && g.isEmpty() ? g : check(g, path.toString(), repair);
+    }
+
+    /** The bytes as UTF-8 text, or a refusal naming the first byte that is not UTF-8. */
+    private static String utf8(byte[] bytes, Path path) {
+        CharsetDecoder decoder = StandardCharsets.UTF_8.newDecoder().onMalformedInput(CodingErrorAction.REPORT)
+                .onUnmappableCharacter(CodingErrorAction.REPORT);
+        ByteBuffer in = ByteBuffer.wrap(bytes);
+        try {
+            return decoder.decode(in).toString();
+        } catch (CharacterCodingException e) {
+            throw new IllegalArgumentException(path + ": byte " + in.position() + ": not UTF-8 text; expected a WKT "
+                    + "or GeoJSON text file");
+        }
+    }
+
+    /** Refuses collections nested more than {@link #MAX_DEPTH} deep (the geometry code recurses once a level). */
+    private static void requireDepth(Geometry g, Path path) {
+        List<Geometry> level = List.of(g);
+        for (int depth = 0; !level.isEmpty(); depth++) {
+            if (depth > MAX_DEPTH) {
+                throw new IllegalArgumentException(path + ": collections nested more than " + MAX_DEPTH
+                        + " deep; expected at most " + MAX_DEPTH + " levels");
+            }
+            List<Geometry> next = new ArrayList<>();
+            for (Geometry part : level) {
+                if (part instanceof GeometryCollection) {
+                    for (int k = 0; k < part.getNumGeometries(); k++) {
+                        next.add(part.getGeometryN(k));
+                    }
+                }
+            }
+            level = next;
+        }
     }
 
     /**
@@ -99,8 +153,9 @@ public final class GeometryFiles {
         try {
             root = JSON.readTree(text);
         } catch (JsonProcessingException e) {
-            throw new ParseException("at line " + e.getLocation().getLineNr() + ", column "
-                    + e.getLocation().getColumnNr() + ": " + e.getOriginalMessage().replaceAll(
+            // (no location for the stream's size limits: nesting depth, number length)
+            throw new ParseException((e.getLocation() == null ? "" : "at line " + e.getLocation().getLineNr()
+                    + ", column " + e.getLocation().getColumnNr() + ": ") + e.getOriginalMessage().replaceAll(
                             "\\[Source: [^;\\]]*; line: (\\d+), column: (\\d+)]", "(line $1, column $2)"));
         }
         if (root == null || !root.isObject()) {
@@ -112,6 +167,7 @@ public final class GeometryFiles {
             return featureGeometry(root, reader).orElse(factory.createGeometryCollection());
         }
         if (!type.equals("FeatureCollection")) {
+            requireGeometry(root);
             return reader.read(text);
         }
         JsonNode features = root.get("features");
@@ -129,16 +185,42 @@ public final class GeometryFiles {
         return factory.createGeometryCollection(parts.toArray(new Geometry[0]));
     }
 
-    /** A Feature's geometry, empty if it is null (or missing). */
+    /** A Feature's geometry, empty if it is null. */
     private static Optional<Geometry> featureGeometry(JsonNode feature, GeoJsonReader reader) throws ParseException {
         if (!feature.isObject() || !feature.path("type").asText("").equals("Feature")) {
             throw new ParseException("expected an object of type \"Feature\"");
         }
         JsonNode geometry = feature.get("geometry");
-        if (geometry == null || geometry.isNull()) {
+        if (geometry == null) {
+            throw new ParseException("a Feature needs a \"geometry\" member (null for none)");
+        }
+        if (geometry.isNull()) {
             return Optional.empty();
         }
+        requireGeometry(geometry);
         return Optional.of(reader.read(geometry.toString()));
+    }
+
+    /**
+     * Refuses a geometry object without its {@code "coordinates"} (or a collection without its
+     * {@code "geometries"}), which JTS's reader would take as empty (an empty array is an empty geometry).
+     */
+    private static void requireGeometry(JsonNode geometry) throws ParseException {
+        String type = geometry.path("type").asText("");
+        if (type.equals("GeometryCollection")) {
+            JsonNode parts = geometry.get("geometries");
+            if (parts == null || !parts.isArray()) {
+                throw new ParseException("a GeometryCollection needs a \"geometries\" array");
+            }
+            for (JsonNode part : parts) {
+                requireGeometry(part);
+            }
+        } else if (!GEOMETRY_TYPES.contains(type)) {
+            throw new ParseException("expected a geometry type (Point, LineString, Polygon, their Multi forms or "
+                    + "GeometryCollection), got " + (type.isEmpty() ? "none" : "'" + type + "'"));
+        } else if (!geometry.path("coordinates").isArray()) {
+            throw new ParseException("a " + type + " needs a \"coordinates\" array");
+        }
     }
 
     /**
@@ -151,7 +233,8 @@ public final class GeometryFiles {
         if (all.isEmpty()) {
             throw new ParseException("no geometry; expected a WKT geometry such as POLYGON ((...))");
         }
-        return all.size() == 1 ? all.get(0) : factory.buildGeometry(all);
+        // a collection, not buildGeometry's MultiPolygon, in which polygons sharing an edge would be invalid
+        return all.size() == 1 ? all.get(0) : factory.createGeometryCollection(all.toArray(new Geometry[0]));
     }
 
     /**

@@ -24,9 +24,9 @@ public enum RasterRule {
     ANY,
     /**
      * Cells whose closed square lies entirely inside the polygons' union: the CENTER cells, minus those next to
-     * the boundary whose square the union does not cover (tested exactly, as JTS's {@code covers} would answer: no
-     * boundary edge meets the open square, by JTS's robust orientation predicate, and its centre is interior).
-     * A subset of CENTER.
+     * the boundary whose square the union does not cover (no boundary edge meets the open square, by JTS's robust
+     * orientation predicate, and its centre is interior; where overlapping polygons' edges meet a square, against
+     * their union as JTS computes it, with its intersection vertices rounded). A subset of CENTER.
      */
     ALL
 }

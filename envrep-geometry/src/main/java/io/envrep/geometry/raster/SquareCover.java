@@ -16,15 +16,19 @@ import org.locationtech.jts.index.strtree.STRtree;
 import org.locationtech.jts.operation.union.UnaryUnionOp;
 
 /**
- * Whether closed convex quadrilaterals (a grid's cell squares) lie in the union U of valid polygons, answering as
- * JTS's {@code covers} against U would, mostly without computing U: a square is covered iff no point of U's
- * boundary lies in the open square and its centre is interior to U (a valid polygon has exterior points next to
- * each boundary point; without a boundary point the open square lies in one component, and the closed square in
- * its closure). So: if a polygon with no edge meeting the open square contains the centre, the square is covered;
- * if only one polygon's edges meet it (and no other contains the centre), it is not; only when edges of several
- * polygons meet it is the union of their group computed (polygons joined by chains of touching envelopes, once
- * a group), and its parts, whose interiors are disjoint, asked the same way. Edges are tested against the open
- * square with JTS's robust orientation predicate, exactly for the given doubles; the unions are JTS's.
+ * Whether closed convex quadrilaterals (a grid's cell squares) lie in the union U of valid polygons, mostly without
+ * computing U: a square is covered iff no point of U's boundary lies in the open square and its centre is interior
+ * to U (a valid polygon has exterior points next to each boundary point; without a boundary point the open square
+ * lies in one component, and the closed square in its closure). So: if a polygon with no edge meeting the open
+ * square contains the centre, the square is covered; if only one polygon's edges meet it (and no other contains
+ * the centre), or polygons whose envelopes do not touch, it is not; only when edges of several polygons of one
+ * group (polygons joined by chains of touching envelopes) meet it is the group's union computed, once, and its
+ * parts, whose interiors are disjoint, asked the same way.
+ *
+ * <p>Edges are tested against the open square with JTS's robust orientation predicate ({@code Orientation.index},
+ * double-double arithmetic), so the answer is that of the input polygons, corners lying exactly on edges included,
+ * except where the union is asked: its new vertices (the intersections of edges) are rounded to doubles, so a
+ * corner lying exactly on an edge there can be judged either way, as by JTS's {@code covers} against the union.
  *
  * <p>DESIGN NOTE: this replaced JTS {@code covers} against the prepared union of all polygons for every square
  * near the boundary (a full relate whenever the boundary touched a square, plus the union itself):

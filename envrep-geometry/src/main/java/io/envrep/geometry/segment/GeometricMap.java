@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
 import java.util.Optional;
+import org.locationtech.jts.algorithm.RectangleLineIntersector;
 import org.locationtech.jts.algorithm.locate.IndexedPointInAreaLocator;
 import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.Envelope;
@@ -148,8 +149,10 @@ public final class GeometricMap {
 
     /**
      * The distance from a closed axis-aligned box to the obstacles: 0 if the box meets a segment or polygon
-     * boundary or lies inside a polygon, else the least distance from a point of the box to a segment. O(log n) on
-     * average, as {@link #distance(Coordinate)}.
+     * boundary (decided by JTS's robust rectangle-segment test, corners exactly on a segment included) or lies
+     * inside a polygon, else the least distance from a point of the box to a segment (in floating point: a box
+     * within about 1e-16 of its coordinates' size may come out at 0). O(log n) on average, as
+     * {@link #distance(Coordinate)}.
      *
      * @param box a box in metres, not null (empty: refused)
      * @return metres, {@code >= 0}
@@ -170,15 +173,18 @@ public final class GeometricMap {
             new Coordinate(box.getMaxX(), box.getMaxY()), new Coordinate(box.getMinX(), box.getMaxY())};
         LineSegment[] sides = {new LineSegment(c[0], c[1]), new LineSegment(c[1], c[2]),
             new LineSegment(c[2], c[3]), new LineSegment(c[3], c[0])};
-        Object nearest = index.nearestNeighbour(box, sides, (a, b) -> boxDistance(box,
-                (LineSegment[]) (a.getItem() instanceof LineSegment[] ? a.getItem() : b.getItem()),
+        RectangleLineIntersector meets = new RectangleLineIntersector(box);
+        Object nearest = index.nearestNeighbour(box, sides, (a, b) -> boxDistance(meets, sides,
                 (LineSegment) (a.getItem() instanceof LineSegment ? a.getItem() : b.getItem())));
-        return boxDistance(box, sides, (LineSegment) nearest);
+        return boxDistance(meets, sides, (LineSegment) nearest);
     }
 
-    /** The distance from a segment to a closed box with these sides: 0 if an end lies in it or it crosses one. */
-    private static double boxDistance(Envelope box, LineSegment[] sides, LineSegment s) {
-        if (box.covers(s.p0) || box.covers(s.p1)) {
+    /**
+     * The distance from a segment to a closed box with these sides: 0 if they meet, decided by JTS's robust
+     * rectangle-segment test (a floating-point segment distance can give 1e-17 for a corner on the segment).
+     */
+    private static double boxDistance(RectangleLineIntersector meets, LineSegment[] sides, LineSegment s) {
+        if (meets.intersects(s.p0, s.p1)) {
             return 0;
         }
         double d = Double.POSITIVE_INFINITY;

@@ -63,7 +63,6 @@ class GeometryFilesTest {
         assertThrows(IllegalArgumentException.class, () -> GeometryFiles.read(other, false));
     }
 
-    /** Several geometries in one WKT file are all read; text after a geometry that is not one is refused. */
     /**
      * RFC 7946 3.2: a feature's geometry may be null (an unlocated feature); it is skipped, not a parse error.
      * Features' geometries come back as a collection, as JTS's reader gives them; errors name the feature, or the
@@ -97,14 +96,66 @@ class GeometryFilesTest {
         m = assertThrows(IllegalArgumentException.class, () -> GeometryFiles.read(cut, false)).getMessage();
         assertTrue(m.startsWith(cut + ": malformed GeoJSON: at line 2, column "), m);
         assertTrue(!m.contains("Source"), m);
+        Path trailing = dir.resolve("trailing.geojson");
+        Files.writeString(trailing, "{\"type\": \"Point\", \"coordinates\": [1, 2]} and more");
+        m = assertThrows(IllegalArgumentException.class, () -> GeometryFiles.read(trailing, false)).getMessage();
+        assertTrue(m.startsWith(trailing + ": malformed GeoJSON: at line 1, column "), m);
+        Path deep = dir.resolve("deep.geojson");
+        Files.writeString(deep, "[".repeat(1200) + "]".repeat(1200));
+        m = assertThrows(IllegalArgumentException.class, () -> GeometryFiles.read(deep, false)).getMessage();
+        assertTrue(m.startsWith(deep + ": malformed GeoJSON: ") && m.contains("nesting depth"), m);
         Path notObject = dir.resolve("list.geojson");
         Files.writeString(notObject, "[1, 2]");
         assertEquals(notObject + ": malformed GeoJSON: expected a GeoJSON object, got array", assertThrows(
                 IllegalArgumentException.class, () -> GeometryFiles.read(notObject, false)).getMessage());
     }
 
+    /**
+     * Hostile files get one line: collections nested too deeply (the readers recurse a level at a time), text that
+     * is not UTF-8 (with the byte), and GeoJSON that JTS's reader would take quietly: a duplicate key, a geometry
+     * without coordinates, a Feature without its geometry member.
+     */
+    @Test
+    void hostileFiles_areRefusedInOneLine() throws IOException {
+        Path deepWkt = dir.resolve("deep.wkt");
+        Files.writeString(deepWkt, "GEOMETRYCOLLECTION (".repeat(3000) + "POINT (1 1)" + ")".repeat(3000));
+        String m = assertThrows(IllegalArgumentException.class, () -> GeometryFiles.read(deepWkt, false)).getMessage();
+        assertTrue(m.startsWith(deepWkt + ": ") && m.contains("nested"), m);
+        Path nested = dir.resolve("nested.wkt");
+        Files.writeString(nested, "GEOMETRYCOLLECTION (".repeat(150) + "POINT (1 1)" + ")".repeat(150));
+        m = assertThrows(IllegalArgumentException.class, () -> GeometryFiles.read(nested, false)).getMessage();
+        assertEquals(nested + ": collections nested more than 100 deep; expected at most 100 levels", m);
+        Path binary = dir.resolve("bin.wkt");
+        Files.write(binary, new byte[] {'P', 'O', (byte) 0xC3, 'x'});
+        assertEquals(binary + ": byte 2: not UTF-8 text; expected a WKT or GeoJSON text file", assertThrows(
+                IllegalArgumentException.class, () -> GeometryFiles.read(binary, false)).getMessage());
+        String square = "{\"type\": \"Polygon\", \"coordinates\": [[[0, 0], [1, 0], [1, 1], [0, 0]]]}";
+        for (String[] bad : new String[][] {
+            {"{\"type\": \"FeatureCollection\", \"features\": [], \"features\": []}", "Duplicate field"},
+            {"{\"type\": \"Polygon\"}", "a Polygon needs a \"coordinates\" array"},
+            {"{\"type\": \"Feature\", \"properties\": {}}", "a Feature needs a \"geometry\" member"},
+            {"{\"type\": \"GeometryCollection\", \"geometries\": [" + square + ", {\"type\": \"Circle\"}]}",
+                "got 'Circle'"}}) {
+            Path f = dir.resolve("bad.geojson");
+            Files.writeString(f, bad[0]);
+            m = assertThrows(IllegalArgumentException.class, () -> GeometryFiles.read(f, false), bad[0]).getMessage();
+            assertTrue(m.startsWith(f + ": malformed GeoJSON: ") && m.contains(bad[1]), m);
+        }
+        // an empty coordinates array is an empty geometry (RFC 7946 3.1), not an error
+        Path emptyCoordinates = dir.resolve("e.geojson");
+        Files.writeString(emptyCoordinates, "{\"type\": \"Polygon\", \"coordinates\": []}");
+        assertTrue(GeometryFiles.read(emptyCoordinates, false, true).isEmpty());
+    }
+
+    /** Several geometries in one WKT file are all read; text after a geometry that is not one is refused. */
     @Test
     void wkt_everyGeometryIsRead_andTrailingTextIsRefused() throws IOException {
+        // two squares sharing an edge, one a line: a collection, valid (a MultiPolygon of them would not be)
+        Path adjacent = dir.resolve("adjacent.wkt");
+        Files.writeString(adjacent, "POLYGON ((0 0, 1 0, 1 1, 0 1, 0 0))\nPOLYGON ((1 0, 2 0, 2 1, 1 1, 1 0))\n");
+        Geometry squares = GeometryFiles.read(adjacent, false);
+        assertEquals("GeometryCollection", squares.getGeometryType());
+        assertEquals(2, squares.getNumGeometries());
         Path two = dir.resolve("two.wkt");
         Files.writeString(two, "POLYGON ((0 0, 1 0, 1 1, 0 1, 0 0))\nPOLYGON ((3 3, 4 3, 4 4, 3 4, 3 3))\n");
         Geometry g = GeometryFiles.read(two, false);

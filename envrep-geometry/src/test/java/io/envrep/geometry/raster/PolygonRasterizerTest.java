@@ -121,25 +121,28 @@ class PolygonRasterizerTest {
     }
 
     /**
-     * ALL equals its definition, cell by cell: a CENTER cell whose closed square the union of the polygons covers
-     * (JTS's relate-based covers as the oracle), on seeded random pairs of overlapping polygons, half of them with
-     * vertices on a lattice of a quarter cell (edges along cell edges and through corners), some grids rotated.
+     * ALL equals its definition, cell by cell: a CENTER cell whose closed square the polygons cover, with JTS's
+     * relate-based {@code covers} as the oracle. Single polygons with vertices on a lattice of a quarter cell (edges
+     * along cell edges and through corners: touching squares that are covered); seeded random pairs of overlapping
+     * polygons off any lattice (the union's rounded intersection vertices make corners exactly on an edge a coin
+     * toss, for JTS as for ALL, so the pairs avoid them); some grids rotated.
      */
     @Test
-    void all_equalsCenterCellsWhoseSquareTheUnionCovers() {
+    void all_equalsCenterCellsWhoseSquareThePolygonsCover() {
         Random random = new Random(20261224L);
         PolygonRasterizer allRule = PolygonRasterizer.of(new PolygonRasterizer.Options(RasterRule.ALL,
                 CenterArithmetic.STANDARD));
         int cells = 0;
-        for (int k = 0; k < 30; k++) {
+        for (int k = 0; k < 40; k++) {
             GridGeometry g = new GridGeometry(24, 24, 0.1, k % 4 == 0 ? new Pose2D(0.2, -0.3, 0.5)
                     : Pose2D.ofPosition(0, 0));
             boolean lattice = k % 2 == 0;
-            org.locationtech.jts.geom.Geometry two = F.createMultiPolygon(new Polygon[] {
-                randomPolygon(random, 1.0, 1.2, 0.9, lattice), randomPolygon(random, 1.5, 1.1, 0.9, lattice)});
-            org.locationtech.jts.geom.Geometry union = two.union();
-            OccupancyGrid center = PolygonRasterizer.rasterize(two, g);
-            OccupancyGrid all = allRule.apply(two, g);
+            org.locationtech.jts.geom.Geometry shapes = lattice ? randomPolygon(random, 1.2, 1.2, 1.1, true)
+                    : F.createMultiPolygon(new Polygon[] {randomPolygon(random, 1.0, 1.2, 0.9, false),
+                        randomPolygon(random, 1.5, 1.1, 0.9, false)});
+            org.locationtech.jts.geom.Geometry union = shapes.union();
+            OccupancyGrid center = PolygonRasterizer.rasterize(shapes, g);
+            OccupancyGrid all = allRule.apply(shapes, g);
             for (int r = 0; r < 24; r++) {
                 for (int c = 0; c < 24; c++) {
                     Coordinate[] q = new Coordinate[5];
@@ -149,7 +152,7 @@ class PolygonRasterizerTest {
                         q[m] = new Coordinate(w.x(), w.y());
                     }
                     boolean expected = center.isOccupied(r, c) && union.covers(F.createPolygon(q));
-                    assertEquals(expected, all.isOccupied(r, c), "polygons " + k + " at " + r + ", " + c);
+                    assertEquals(expected, all.isOccupied(r, c), "shapes " + k + " at " + r + ", " + c);
                     cells += expected ? 1 : 0;
                 }
             }

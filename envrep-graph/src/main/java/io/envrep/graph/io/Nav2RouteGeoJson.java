@@ -33,7 +33,9 @@ import org.jgrapht.Graph;
  */
 public final class Nav2RouteGeoJson {
 
-    private static final ObjectMapper JSON = new ObjectMapper();
+    /** Text after the JSON value is refused. */
+    private static final ObjectMapper JSON = new ObjectMapper().enable(
+            com.fasterxml.jackson.databind.DeserializationFeature.FAIL_ON_TRAILING_TOKENS);
 
     private Nav2RouteGeoJson() {
     }
@@ -53,8 +55,10 @@ public final class Nav2RouteGeoJson {
         try {
             root = JSON.readTree(in);
         } catch (com.fasterxml.jackson.core.JsonProcessingException e) {
-            throw new IllegalArgumentException(source + ": malformed JSON at line " + e.getLocation().getLineNr()
-                    + ", column " + e.getLocation().getColumnNr() + ": " + e.getOriginalMessage().replaceAll(
+            // (no location for the stream's size limits: nesting depth, number length)
+            throw new IllegalArgumentException(source + ": malformed JSON" + (e.getLocation() == null ? ""
+                    : " at line " + e.getLocation().getLineNr() + ", column " + e.getLocation().getColumnNr())
+                    + ": " + e.getOriginalMessage().replaceAll(
                             "\\[Source: [^;\\]]*; line: (\\d+), column: (\\d+)]", "(line $1, column $2)"));
         }
         JsonNode features = root == null ? null : root.get("features");

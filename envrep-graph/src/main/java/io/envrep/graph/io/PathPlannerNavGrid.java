@@ -45,7 +45,9 @@ public final class PathPlannerNavGrid {
     }
 
     /**
-     * Which nodes are obstacles, for {@link #of(double, double, double, NodeTest)}.
+     * Which nodes are obstacles, for {@link #of(double, double, double, NodeTest)}. A node covers a half-open square
+     * as PathPlanner reads it; a test may measure the closed square, to be conservative (as {@code envrep navgrid}
+     * does for obstacle geometry).
      */
     @FunctionalInterface
     public interface NodeTest {

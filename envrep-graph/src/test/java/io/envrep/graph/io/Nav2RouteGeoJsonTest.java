@@ -100,5 +100,12 @@ class Nav2RouteGeoJsonTest {
         IllegalArgumentException cut = assertThrows(IllegalArgumentException.class, () -> Nav2RouteGeoJson.read(
                 new StringReader("{\"features\": [\n"), "g.geojson"));
         assertTrue(cut.getMessage().endsWith("(start marker at (line 1, column 14))"), cut.getMessage());
+        IllegalArgumentException after = assertThrows(IllegalArgumentException.class, () -> Nav2RouteGeoJson.read(
+                new StringReader(GRAPH + " {}"), "g.geojson"));
+        assertTrue(after.getMessage().startsWith("g.geojson: malformed JSON at line "), after.getMessage());
+        IllegalArgumentException deep = assertThrows(IllegalArgumentException.class, () -> Nav2RouteGeoJson.read(
+                new StringReader("[".repeat(1200) + "]".repeat(1200)), "g.geojson"));
+        assertTrue(deep.getMessage().startsWith("g.geojson: malformed JSON: ") && deep.getMessage().contains(
+                "nesting depth"), deep.getMessage());
     }
 }
