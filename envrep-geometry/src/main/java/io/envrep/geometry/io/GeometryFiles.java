@@ -220,7 +220,50 @@ public final class GeometryFiles {
                     + "GeometryCollection), got " + (type.isEmpty() ? "none" : "'" + type + "'"));
         } else if (!geometry.path("coordinates").isArray()) {
             throw new ParseException("a " + type + " needs a \"coordinates\" array");
+        } else {
+            int depth = type.equals("Point") ? 0 : type.equals("MultiPoint") || type.equals("LineString") ? 1
+                    : type.equals("MultiPolygon") ? 3 : 2;
+            requireCoordinates(geometry.get("coordinates"), depth, type.endsWith("Polygon") ? depth - 1 : -1,
+                    type + " coordinates");
         }
+    }
+
+    /**
+     * Refuses coordinates that are not nested arrays of positions {@code [x, y]} (numbers; more are allowed) to
+     * this depth, or whose rings, at depth {@code ringDepth}, are not closed with at least four positions, naming
+     * where (JTS's reader says only that the geometry did not parse). An empty array is an empty part.
+     */
+    private static void requireCoordinates(JsonNode node, int depth, int ringDepth, String where)
+            throws ParseException {
+        if (depth == 0) {
+            if (!node.isArray() || node.size() < 2 || !node.get(0).isNumber() || !node.get(1).isNumber()) {
+                throw new ParseException(where + ": expected a position [x, y] of numbers, got " + brief(node));
+            }
+            return;
+        }
+        if (!node.isArray()) {
+            throw new ParseException(where + ": expected an array, got " + brief(node));
+        }
+        for (int i = 0; i < node.size(); i++) {
+            requireCoordinates(node.get(i), depth - 1, ringDepth - 1, where + "[" + i + "]");
+        }
+        if (ringDepth == 0 && node.size() > 0 && (node.size() < 4 || !samePosition(node.get(0),
+                node.get(node.size() - 1)))) {
+            throw new ParseException(where + ": a ring needs at least 4 positions, the last equal to the first, got "
+                    + node.size() + (node.size() >= 4 ? " not closed" : ""));
+        }
+    }
+
+    /** Whether two JSON positions have the same x and y (as numbers: 0 and 0.0 are the same). */
+    private static boolean samePosition(JsonNode a, JsonNode b) {
+        return a.isArray() && b.isArray() && a.size() >= 2 && b.size() >= 2 && a.get(0).asDouble() == b.get(0)
+                .asDouble() && a.get(1).asDouble() == b.get(1).asDouble();
+    }
+
+    /** A JSON value for a message, cut to 40 characters. */
+    private static String brief(JsonNode node) {
+        String text = node.toString();
+        return text.length() <= 40 ? text : text.substring(0, 37) + "...";
     }
 
     /**

@@ -135,12 +135,23 @@ class GeometryFilesTest {
             {"{\"type\": \"Polygon\"}", "a Polygon needs a \"coordinates\" array"},
             {"{\"type\": \"Feature\", \"properties\": {}}", "a Feature needs a \"geometry\" member"},
             {"{\"type\": \"GeometryCollection\", \"geometries\": [" + square + ", {\"type\": \"Circle\"}]}",
-                "got 'Circle'"}}) {
+                "got 'Circle'"},
+            {"{\"type\": \"Polygon\", \"coordinates\": [[[0, 0], [1, 0], [1, 1], [0, 0.5]]]}",
+                "Polygon coordinates[0]: a ring needs at least 4 positions, the last equal to the first, got 4 not "
+                    + "closed"},
+            {"{\"type\": \"LineString\", \"coordinates\": [[0, 0], [1, \"a\"]]}",
+                "LineString coordinates[1]: expected a position [x, y] of numbers, got [1,\"a\"]"},
+            {"{\"type\": \"MultiPolygon\", \"coordinates\": [[[0, 0], [1, 0], [1, 1], [0, 0]]]}",
+                "MultiPolygon coordinates[0][0][0]: expected a position [x, y] of numbers, got 0"}}) {
             Path f = dir.resolve("bad.geojson");
             Files.writeString(f, bad[0]);
             m = assertThrows(IllegalArgumentException.class, () -> GeometryFiles.read(f, false), bad[0]).getMessage();
             assertTrue(m.startsWith(f + ": malformed GeoJSON: ") && m.contains(bad[1]), m);
         }
+        // a ring closed with 0.0 where it opened with 0 is closed
+        Path closed = dir.resolve("closed.geojson");
+        Files.writeString(closed, "{\"type\": \"Polygon\", \"coordinates\": [[[0, 0], [1, 0], [1, 1], [0.0, 0.0]]]}");
+        assertEquals(0.5, GeometryFiles.read(closed, false).getArea());
         // an empty coordinates array is an empty geometry (RFC 7946 3.1), not an error
         Path emptyCoordinates = dir.resolve("e.geojson");
         Files.writeString(emptyCoordinates, "{\"type\": \"Polygon\", \"coordinates\": []}");
