@@ -43,15 +43,25 @@ public final class PgmCodec {
         boolean plain = data[1] == '2';
         in.pos = 2;
         long width = in.headerNumber("width");
+        long sizeAt = in.tokenStart;
         long height = in.headerNumber("height");
-        limits.check(source + ": header", width, height);
+        limits.check(source + ": byte " + sizeAt + ": header", width, height);
         long maxValue = in.headerNumber("maxval");
         if (maxValue < 1 || maxValue > 65535) {
-            throw new MapFormatException(source + ": header: maxval " + maxValue + " out of range; expected 1..65535");
+            throw new MapFormatException(source + ": byte " + in.tokenStart + ": maxval " + maxValue
+                    + " out of range; expected 1..65535");
         }
         int n = (int) (width * height);
         char[] samples;
         if (plain) {
+            // each sample takes a digit and a whitespace byte before it at least: refuse a short file before
+            // allocating for the size its header claims
+            long have = data.length - in.pos;
+            if (have < 2L * n) {
+                throw new MapFormatException(source + ": truncated raster: " + width + " x " + height + " plain "
+                        + "samples need at least " + 2L * n + " bytes after maxval (byte " + in.pos + "), got "
+                        + have);
+            }
             samples = new char[n];
             for (int i = 0; i < n; i++) {
                 long v = in.rasterNumber(i, n);
@@ -179,8 +189,9 @@ public final class PgmCodec {
             long maxValue;
             try {
                 width = in.headerNumber("width");
+                long sizeAt = in.tokenStart;
                 height = in.headerNumber("height");
-                limits.check(source + ": header", width, height);
+                limits.check(source + ": byte " + sizeAt + ": header", width, height);
                 maxValue = in.headerNumber("maxval");
             } catch (MapFormatException e) {
                 // possibly only the end of the first bytes read; the whole file tells

@@ -322,15 +322,18 @@ class RosMapTest {
     static Stream<Arguments> badPgms() {
         return Stream.of(
             Arguments.of("P5 4 4 255\n", "truncated raster: 4 x 4 at 1 byte(s) per sample needs 16 bytes after the header (byte 11), got 0"),
-            Arguments.of("P5 4 4 0\nxxxxxxxxxxxxxxxx", "maxval 0 out of range; expected 1..65535"),
-            Arguments.of("P5 4 4 70000\nxxxxxxxxxxxxxxxx", "maxval 70000 out of range; expected 1..65535"),
+            Arguments.of("P5 4 4 0\nxxxxxxxxxxxxxxxx", "byte 7: maxval 0 out of range; expected 1..65535"),
+            Arguments.of("P5 4 4 70000\nxxxxxxxxxxxxxxxx", "byte 7: maxval 70000 out of range; expected 1..65535"),
             Arguments.of("P5 -4 4 255\n", "byte 3: expected width as a non-negative decimal number, got a negative number"),
-            Arguments.of("P5 0 4 255\n", "size 0 x 4 is not positive"),
-            Arguments.of("P5 99999 99999 255\n", "size 99999 x 99999 = 9999800001 cells exceeds the limit of 1000000 cells"),
+            Arguments.of("P5 0 4 255\n", "byte 3: header: size 0 x 4 is not positive"),
+            Arguments.of("P5 99999 99999 255\n", "byte 3: header: size 99999 x 99999 = 9999800001 cells exceeds the limit of 1000000 cells"),
             Arguments.of("P5 4", "truncated header; expected height"),
             Arguments.of("P7 4 4 255\n", "byte 0: not a PGM file; expected the magic number P5 or P2"),
             Arguments.of("P2 2 1 10\n3 11\n", "byte 12: sample 11 exceeds maxval 10"),
-            Arguments.of("P2 2 1 10\n3\n", "truncated raster: got 1 of 2 samples"));
+            Arguments.of("P2 2 1 10\n3 \n", "byte 13: truncated raster: got 1 of 2 samples"),
+            Arguments.of("P2 2 1 10\n3\n", "truncated raster: 2 x 1 plain samples need at least 4 bytes after maxval (byte 9), got 3"),
+            // a plain header claiming a million samples over a few bytes is refused before the samples are allocated
+            Arguments.of("P2 1000 1000 255\n1 2 3\n", "truncated raster: 1000 x 1000 plain samples need at least 2000000 bytes"));
     }
 
     @ParameterizedTest
