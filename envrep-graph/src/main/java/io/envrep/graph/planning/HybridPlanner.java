@@ -33,7 +33,8 @@ import org.jgrapht.Graph;
  * made once when the planner is built; (3) the route through the
  * roadmap is found by A* (the Euclidean heuristic: roadmap connections are searched by their length); (4) the
  * resulting polyline is shortened by collision-checked shortcuts and pulled taut around the corners
- * ({@link Mode#HYBRID}). Every segment of the
+ * ({@link Mode#HYBRID}); so is a second route, with the first one's connections made three times dearer (the way
+ * round the other side of an obstacle, which shortening cannot reach), and the shorter of the two is kept. Every segment of the
  * result lies in the free configuration space: the cells left free by conservative disc inflation
  * ({@code sdf >= r + √2/2·Δ}, unknown cells are obstacles), so that every point of the path is at least r from
  * every obstacle cell centre; every segment of a result is checked. Roadmap connections with a segment outside
@@ -94,6 +95,8 @@ public final class HybridPlanner {
 
     /** Tightening splits segments into pieces of at most this length. */
     private static final double TIGHTEN_PIECE_METERS = 1.0;
+    /** How much dearer the first route's connections are made when the planner looks for the other way round. */
+    private static final double ALTERNATIVE_PENALTY = 3;
     /** Tightening passes over the inner vertices. */
     private static final int TIGHTEN_PASSES = 4;
 
@@ -345,12 +348,26 @@ public final class HybridPlanner {
         } else if (mode == Mode.HYBRID && segmentFree(s.x, s.y, t.x, t.y)) {
             path = List.of(new double[] {s.x, s.y}, new double[] {t.x, t.y});
         } else {
-            path = roadmapPath(s, t);
+            boolean[] used = new boolean[edgeU.length];
+            path = roadmapPath(s, t, null, used);
             if (path == null) {
                 path = gridPath(s, t);
-            }
-            if (path != null && mode == Mode.HYBRID) {
+            } else if (mode == Mode.HYBRID) {
                 path = shortcut(tighten(shortcut(path)));
+                // the other way round: the roadmap route with its connections made ALTERNATIVE_PENALTY times
+                // dearer, shortened the same way, when it is shorter (shortening keeps a route on its side of
+                // each obstacle, and the roadmap's cheapest side is not always the one that shortens best)
+                double[] factor = new double[edgeU.length];
+                for (int e = 0; e < factor.length; e++) {
+                    factor[e] = used[e] ? ALTERNATIVE_PENALTY : 1;
+                }
+                List<double[]> other = roadmapPath(s, t, factor, new boolean[edgeU.length]);
+                if (other != null) {
+                    other = shortcut(tighten(shortcut(other)));
+                    if (length(other) < length(path) && allFree(other)) {
+                        path = other;
+                    }
+                }
             }
         }
         if (path != null && !allFree(path)) {
@@ -512,7 +529,21 @@ public final class HybridPlanner {
         return new Entry(costCells * res + Math.hypot(qx - c[0], qy - c[1]), e, k, qx, qy, arc);
     }
 
-    private List<double[]> roadmapPath(Endpoint s, Endpoint t) {
+    /** The length of a polyline. */
+    private static double length(List<double[]> path) {
+        double length = 0;
+        for (int i = 1; i < path.size(); i++) {
+            length += Math.hypot(path.get(i)[0] - path.get(i - 1)[0], path.get(i)[1] - path.get(i - 1)[1]);
+        }
+        return length;
+    }
+
+    /**
+     * The route through the roadmap between two endpoints, joined to them: A* over the connections, each costing
+     * its length times {@code factor[e]} (all 1 if null; factors {@code >= 1} keep the Euclidean heuristic
+     * admissible); marks in {@code used} the connections the route runs along; null if the roadmap has no route.
+     */
+    private List<double[]> roadmapPath(Endpoint s, Endpoint t, double[] factor, boolean[] used) {
         List<Entry> starts = entries(s);
         List<Entry> goals = entries(t);
         double best = Double.POSITIVE_INFINITY;
@@ -522,7 +553,7 @@ public final class HybridPlanner {
         for (Entry a : starts) {
             for (Entry b : goals) {
                 if (a.edge == b.edge && (bidirectional || a.arc <= b.arc)) {
-                    double c = a.cost + Math.abs(a.arc - b.arc) + b.cost;
+                    double c = a.cost + Math.abs(a.arc - b.arc) * (factor == null ? 1 : factor[a.edge]) + b.cost;
                     if (c < best) {
                         best = c;
                         kind = 2;
@@ -537,9 +568,10 @@ public final class HybridPlanner {
         Entry[] goalVia = new Entry[nodeCount];
         Arrays.fill(goalOffset, Double.POSITIVE_INFINITY);
         for (Entry b : goals) {
-            offer(goalOffset, goalVia, edgeU[b.edge], b.cost + b.arc, b);
+            double f = factor == null ? 1 : factor[b.edge];
+            offer(goalOffset, goalVia, edgeU[b.edge], b.cost + b.arc * f, b);
             if (bidirectional) {
-                offer(goalOffset, goalVia, edgeV[b.edge], b.cost + edgeLength[b.edge] - b.arc, b);
+                offer(goalOffset, goalVia, edgeV[b.edge], b.cost + (edgeLength[b.edge] - b.arc) * f, b);
             }
         }
         double[] dist = new double[nodeCount];
@@ -547,9 +579,10 @@ public final class HybridPlanner {
         Entry[] startVia = new Entry[nodeCount];
         Arrays.fill(dist, Double.POSITIVE_INFINITY);
         for (Entry a : starts) {
-            offerStart(dist, viaEdge, startVia, edgeV[a.edge], a.cost + edgeLength[a.edge] - a.arc, a);
+            double f = factor == null ? 1 : factor[a.edge];
+            offerStart(dist, viaEdge, startVia, edgeV[a.edge], a.cost + (edgeLength[a.edge] - a.arc) * f, a);
             if (bidirectional) {
-                offerStart(dist, viaEdge, startVia, edgeU[a.edge], a.cost + a.arc, a);
+                offerStart(dist, viaEdge, startVia, edgeU[a.edge], a.cost + a.arc * f, a);
             }
         }
         PriorityQueue<double[]> open = new PriorityQueue<>((x, y) -> Double.compare(x[0], y[0]) != 0
@@ -579,7 +612,7 @@ public final class HybridPlanner {
             for (int a = adjStart[u]; a < adjStart[u + 1]; a++) {
                 int e = adjEdge[a];
                 int v = edgeU[e] == u ? edgeV[e] : edgeU[e];
-                double d = dist[u] + edgeLength[e];
+                double d = dist[u] + edgeLength[e] * (factor == null ? 1 : factor[e]);
                 if (d < dist[v]) {
                     dist[v] = d;
                     viaEdge[v] = e;
@@ -603,6 +636,11 @@ public final class HybridPlanner {
                 v = edgeU[e] == v ? edgeV[e] : edgeU[e];
             }
             a = startVia[v];
+            for (int e : edges) {
+                used[e] = true;
+            }
+            used[a.edge] = true;
+            used[goalVia[bestNode].edge] = true;
             appendFromStart(path, s);
             path.add(new double[] {a.qx, a.qy});
             appendAlong(path, a.edge, a.segment, v == edgeV[a.edge]);
@@ -618,6 +656,7 @@ public final class HybridPlanner {
             return dedupe(path);
         }
         Entry b = bestGoal;
+        used[a.edge] = true;
         appendFromStart(path, s);
         path.add(new double[] {a.qx, a.qy});
         double[] xy = edgeXY[a.edge];
