@@ -80,7 +80,7 @@ final class AtomicOutputs {
                 Path target = e.getKey();
                 writing = target;
                 Path dir = target.toAbsolutePath().getParent();
-                Path temp = newTemporaryFile(dir, "." + target.getFileName());
+                Path temp = newTemporaryFile(dir, "." + shortName(target), ".tmp");
                 temps.put(target, temp);
                 try (OutputStream out = Files.newOutputStream(temp)) {
                     e.getValue().writeTo(out);
@@ -109,7 +109,7 @@ final class AtomicOutputs {
         try {
             for (Path target : temps.keySet()) {
                 if (Files.exists(target)) {
-                    Path backup = Files.createTempFile(target.toAbsolutePath().getParent(), "." + target.getFileName(),
+                    Path backup = newTemporaryFile(target.toAbsolutePath().getParent(), "." + shortName(target),
                             ".old");
                     Files.move(target, backup, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
                     backups.put(target, backup);
@@ -148,9 +148,9 @@ final class AtomicOutputs {
      * file (as the umask leaves them, like map_saver's outputs), not the owner-only ones of
      * {@link Files#createTempFile}, since it becomes an output.
      */
-    private static Path newTemporaryFile(Path dir, String prefix) throws IOException {
+    private static Path newTemporaryFile(Path dir, String prefix, String suffix) throws IOException {
         for (int attempt = 0; ; attempt++) {
-            Path temp = dir.resolve(prefix + "." + Long.toUnsignedString(RANDOM.nextLong(), 36) + ".tmp");
+            Path temp = dir.resolve(prefix + "." + Long.toUnsignedString(RANDOM.nextLong(), 36) + suffix);
             try {
                 return Files.createFile(temp);
             } catch (FileAlreadyExistsException e) {
@@ -159,6 +159,15 @@ final class AtomicOutputs {
                 }
             }
         }
+    }
+
+    /**
+     * The start of a target's file name for its temporary files (at most 32 characters, so that a name near the
+     * file system's limit still leaves room for the random part).
+     */
+    private static String shortName(Path target) {
+        String name = target.getFileName().toString();
+        return name.length() <= 32 ? name : name.substring(0, 32);
     }
 
     private static void deleteTemps(Map<Path, Path> temps) {

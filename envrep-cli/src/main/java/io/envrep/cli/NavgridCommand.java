@@ -89,7 +89,12 @@ final class NavgridCommand implements Callable<Integer> {
                 throw new CliException(CliException.FAILED, input + ": cannot read: " + e.getMessage(), e);
             }
             GeometricMap obstacles = g.isEmpty() ? null : MapFiles.onMap(input, () -> GeometricMap.of(g));
-            if (!g.isEmpty()) {
+            if (g.isEmpty()) {
+                // legitimate (an all-free map vectorises to it), but a navigation grid without obstacles is worth a word
+                PrintWriter err = spec.commandLine().getErr();
+                err.println("envrep: warning: " + input + ": no obstacles; every node inside the field is free");
+                err.flush();
+            } else {
                 Envelope env = g.getEnvelopeInternal();
                 warnOutside(env.getMinX(), env.getMinY(), env.getMaxX(), env.getMaxY(), size, "geometry",
                         "has no nodes (obstacles there still count within the radius of the field)");

@@ -179,13 +179,14 @@ class RouteCommandTest {
         DemoCommandTest.Result free = DemoCommandTest.run("navgrid", none.toString(), "--radius", "0.3", "--field",
                 "1,1", "--out", out3.toString());
         assertEquals(0, free.code(), free.err());
+        assertEquals("envrep: warning: " + none + ": no obstacles; every node inside the field is free\n", free.err());
         assertEquals("[[false,false,false,false,false],[false,false,false,false,false],[false,false,false,false,"
                 + "false],[false,false,false,false,false],[false,false,false,false,false]]",
                 new ObjectMapper().readTree(Files.readString(out3)).get("grid").toString());
         // an output that cannot be written: one line naming it, exit 1
         if (Files.isDirectory(Path.of("/proc"))) {
-            DemoCommandTest.Result unwritable = DemoCommandTest.run("navgrid", none.toString(), "--radius", "0.3",
-                    "--field", "1,1", "--out", "/proc/envrep-navgrid.json");
+            DemoCommandTest.Result unwritable = DemoCommandTest.run("navgrid", wkt.toString(), "--radius", "0.3",
+                    "--field", "4,3", "--out", "/proc/envrep-navgrid.json");
             assertEquals(1, unwritable.code(), unwritable.err());
             assertTrue(unwritable.err().startsWith("envrep: /proc/envrep-navgrid.json: cannot write: ")
                     && unwritable.err().indexOf('\n') == unwritable.err().length() - 1

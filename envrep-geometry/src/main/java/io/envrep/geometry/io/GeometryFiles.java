@@ -4,6 +4,8 @@ import com.fasterxml.jackson.core.JsonParser;
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.DeserializationFeature;
 import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.DoubleNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import java.io.IOException;
 import java.io.StringReader;
@@ -44,7 +46,10 @@ import org.locationtech.jts.operation.valid.TopologyValidationError;
  */
 public final class GeometryFiles {
 
-    /** Text after the GeoJSON value is refused, as after a WKT geometry. */
+    /**
+     * Text after the GeoJSON value is refused, as after a WKT geometry, and so is a key twice in one object (even in
+     * {@code properties}: Jackson keeps only the last, so a repeated {@code features} would drop obstacles).
+     */
     private static final ObjectMapper JSON = new ObjectMapper().enable(
             DeserializationFeature.FAIL_ON_TRAILING_TOKENS).enable(JsonParser.Feature.STRICT_DUPLICATE_DETECTION);
     private static final java.util.Set<String> GEOMETRY_TYPES = java.util.Set.of("Point", "MultiPoint",
@@ -87,25 +92,35 @@ public final class GeometryFiles {
             throw new IllegalArgumentException(path + ": unknown geometry format; expected .wkt or .geojson");
         }
         String text = utf8(Files.readAllBytes(path), path);
+        if (text.startsWith("\uFEFF")) {
+            // a byte order mark (RFC 7946 11: may be ignored)
+            text = text.substring(1);
+        }
         String format = wkt ? "WKT" : "GeoJSON";
         Geometry g;
         try {
             g = wkt ? readWkt(text) : readGeoJson(text);
             requireDepth(g, path);
         } catch (ParseException e) {
-            throw new IllegalArgumentException(path + ": malformed " + format + ": " + e.getMessage().replace('\n', ' '));
+            throw new IllegalArgumentException(path + ": malformed " + format + ": " + oneLine(e.getMessage()));
         } catch (StackOverflowError e) {
             // the JTS readers recurse once a nesting level
-            throw new IllegalArgumentException(path + ": " + format + " nested too deeply to read; expected at most "
-                    + MAX_DEPTH + " levels of collections");
+            throw new IllegalArgumentException(path + ": " + format + " nested too deeply to read (the reader ran "
+                    + "out of stack); expected at most " + MAX_DEPTH + " levels of collections");
         } catch (IllegalArgumentException e) {
             throw e.getMessage() != null && e.getMessage().startsWith(path + ": ") ? e
-                    : new IllegalArgumentException(path + ": malformed " + format + ": " + e.getMessage());
+                    : new IllegalArgumentException(path + ": malformed " + format + ": " + oneLine(e.getMessage()));
         } catch (RuntimeException e) {
             // the readers throw illegal-argument, class-cast and similar exceptions on text of the wrong shape
-            throw new IllegalArgumentException(path + ": malformed " + format + ": " + e.getMessage());
+            throw new IllegalArgumentException(path + ": malformed " + format + ": " + oneLine(e.getMessage()));
         }
         return emptyAllowed && g.isEmpty() ? g : check(g, path.toString(), repair);
+    }
+
+    /** A reader's message on one line of at most 200 characters (control characters become spaces). */
+    private static String oneLine(String message) {
+        String text = String.valueOf(message).replaceAll("\\p{Cntrl}+", " ").trim();
+        return text.length() <= 200 ? text : text.substring(0, 197) + "...";
     }
 
     /** The bytes as UTF-8 text, or a refusal naming the first byte that is not UTF-8. */
@@ -168,7 +183,7 @@ public final class GeometryFiles {
         }
         if (!type.equals("FeatureCollection")) {
             requireGeometry(root);
-            return reader.read(text);
+            return reader.read(root.toString());
         }
         JsonNode features = root.get("features");
         if (features == null || !features.isArray()) {
@@ -217,27 +232,38 @@ public final class GeometryFiles {
             }
         } else if (!GEOMETRY_TYPES.contains(type)) {
             throw new ParseException("expected a geometry type (Point, LineString, Polygon, their Multi forms or "
-                    + "GeometryCollection), got " + (type.isEmpty() ? "none" : "'" + type + "'"));
+                    + "GeometryCollection), got " + (type.isEmpty() ? "none" : brief(geometry.get("type"))));
         } else if (!geometry.path("coordinates").isArray()) {
             throw new ParseException("a " + type + " needs a \"coordinates\" array");
         } else {
             int depth = type.equals("Point") ? 0 : type.equals("MultiPoint") || type.equals("LineString") ? 1
                     : type.equals("MultiPolygon") ? 3 : 2;
             requireCoordinates(geometry.get("coordinates"), depth, type.endsWith("Polygon") ? depth - 1 : -1,
-                    type + " coordinates");
+                    type.endsWith("LineString"), type + " coordinates");
         }
     }
 
     /**
-     * Refuses coordinates that are not nested arrays of positions {@code [x, y]} (numbers; more are allowed) to
-     * this depth, or whose rings, at depth {@code ringDepth}, are not closed with at least four positions, naming
-     * where (JTS's reader says only that the geometry did not parse). An empty array is an empty part.
+     * Refuses coordinates that are not nested arrays of positions {@code [x, y]} (finite numbers; more may follow)
+     * to this depth, lines (at depth 1, if {@code lines}) of fewer than two positions, empty parts inside a geometry (an empty array at the top is
+     * an empty geometry), or rings, at depth {@code ringDepth}, that are not closed with at least four positions,
+     * naming where (JTS's reader says only that the geometry did not parse). Numbers are rewritten as doubles, which
+     * JTS's JSON reader takes whatever their spelling (it refuses integers beyond a long).
      */
-    private static void requireCoordinates(JsonNode node, int depth, int ringDepth, String where)
+    private static void requireCoordinates(JsonNode node, int depth, int ringDepth, boolean lines, String where)
             throws ParseException {
         if (depth == 0) {
-            if (!node.isArray() || node.size() < 2 || !node.get(0).isNumber() || !node.get(1).isNumber()) {
+            if (!node.isArray() || node.size() < 2) {
                 throw new ParseException(where + ": expected a position [x, y] of numbers, got " + brief(node));
+            }
+            for (JsonNode v : node) {
+                if (!v.isNumber() || !Double.isFinite(v.asDouble())) {
+                    throw new ParseException(where + ": expected a position [x, y] of finite numbers, got "
+                            + brief(node));
+                }
+            }
+            for (int k = 0; k < node.size(); k++) {
+                ((ArrayNode) node).set(k, DoubleNode.valueOf(node.get(k).asDouble()));
             }
             return;
         }
@@ -245,7 +271,14 @@ public final class GeometryFiles {
             throw new ParseException(where + ": expected an array, got " + brief(node));
         }
         for (int i = 0; i < node.size(); i++) {
-            requireCoordinates(node.get(i), depth - 1, ringDepth - 1, where + "[" + i + "]");
+            JsonNode part = node.get(i);
+            if (depth > 1 && part.isArray() && part.isEmpty()) {
+                throw new ParseException(where + "[" + i + "]: an empty part; expected positions");
+            }
+            requireCoordinates(part, depth - 1, ringDepth - 1, lines, where + "[" + i + "]");
+        }
+        if (depth == 1 && lines && node.size() == 1) {
+            throw new ParseException(where + ": a line needs at least 2 positions, got 1");
         }
         if (ringDepth == 0 && node.size() > 0 && (node.size() < 4 || !samePosition(node.get(0),
                 node.get(node.size() - 1)))) {

@@ -118,9 +118,11 @@ class GeometryFilesTest {
     @Test
     void hostileFiles_areRefusedInOneLine() throws IOException {
         Path deepWkt = dir.resolve("deep.wkt");
-        Files.writeString(deepWkt, "GEOMETRYCOLLECTION (".repeat(3000) + "POINT (1 1)" + ")".repeat(3000));
+        // (deep enough for the reader's recursion to run out of any thread's stack)
+        Files.writeString(deepWkt, "GEOMETRYCOLLECTION (".repeat(200_000) + "POINT (1 1)" + ")".repeat(200_000));
         String m = assertThrows(IllegalArgumentException.class, () -> GeometryFiles.read(deepWkt, false)).getMessage();
-        assertTrue(m.startsWith(deepWkt + ": ") && m.contains("nested"), m);
+        assertEquals(deepWkt + ": WKT nested too deeply to read (the reader ran out of stack); expected at most 100 "
+                + "levels of collections", m);
         Path nested = dir.resolve("nested.wkt");
         Files.writeString(nested, "GEOMETRYCOLLECTION (".repeat(150) + "POINT (1 1)" + ")".repeat(150));
         m = assertThrows(IllegalArgumentException.class, () -> GeometryFiles.read(nested, false)).getMessage();
@@ -135,23 +137,41 @@ class GeometryFilesTest {
             {"{\"type\": \"Polygon\"}", "a Polygon needs a \"coordinates\" array"},
             {"{\"type\": \"Feature\", \"properties\": {}}", "a Feature needs a \"geometry\" member"},
             {"{\"type\": \"GeometryCollection\", \"geometries\": [" + square + ", {\"type\": \"Circle\"}]}",
-                "got 'Circle'"},
+                "got \"Circle\""},
             {"{\"type\": \"Polygon\", \"coordinates\": [[[0, 0], [1, 0], [1, 1], [0, 0.5]]]}",
                 "Polygon coordinates[0]: a ring needs at least 4 positions, the last equal to the first, got 4 not "
                     + "closed"},
             {"{\"type\": \"LineString\", \"coordinates\": [[0, 0], [1, \"a\"]]}",
-                "LineString coordinates[1]: expected a position [x, y] of numbers, got [1,\"a\"]"},
+                "LineString coordinates[1]: expected a position [x, y] of finite numbers, got [1,\"a\"]"},
             {"{\"type\": \"MultiPolygon\", \"coordinates\": [[[0, 0], [1, 0], [1, 1], [0, 0]]]}",
-                "MultiPolygon coordinates[0][0][0]: expected a position [x, y] of numbers, got 0"}}) {
+                "MultiPolygon coordinates[0][0][0]: expected a position [x, y] of numbers, got 0"},
+            {"{\"type\": \"LineString\", \"coordinates\": [[0, 0, \"z\"], [1, 1]]}",
+                "LineString coordinates[0]: expected a position [x, y] of finite numbers, got [0,0,\"z\"]"},
+            {"{\"type\": \"LineString\", \"coordinates\": [[0, 0], [1, 1e400]]}",
+                "LineString coordinates[1]: expected a position [x, y] of finite numbers"},
+            {"{\"type\": \"LineString\", \"coordinates\": [[0, 0]]}",
+                "LineString coordinates: a line needs at least 2 positions, got 1"},
+            {"{\"type\": \"Polygon\", \"coordinates\": [[], [[0, 0], [1, 0], [1, 1], [0, 0]]]}",
+                "Polygon coordinates[0]: an empty part; expected positions"},
+            {"{\"type\": \"" + "T".repeat(5000) + "\", \"coordinates\": []}", "got \"TTTTTTTTTT"}}) {
             Path f = dir.resolve("bad.geojson");
             Files.writeString(f, bad[0]);
             m = assertThrows(IllegalArgumentException.class, () -> GeometryFiles.read(f, false), bad[0]).getMessage();
             assertTrue(m.startsWith(f + ": malformed GeoJSON: ") && m.contains(bad[1]), m);
+            assertTrue(m.length() < f.toString().length() + 300, "one short line: " + m.length());
         }
         // a ring closed with 0.0 where it opened with 0 is closed
         Path closed = dir.resolve("closed.geojson");
         Files.writeString(closed, "{\"type\": \"Polygon\", \"coordinates\": [[[0, 0], [1, 0], [1, 1], [0.0, 0.0]]]}");
         assertEquals(0.5, GeometryFiles.read(closed, false).getArea());
+        // integers beyond a long (which JTS's JSON reader refuses), a MultiPoint of one point, a byte order mark
+        Path big = dir.resolve("big.geojson");
+        Files.writeString(big, "\uFEFF{\"type\": \"FeatureCollection\", \"features\": [{\"type\": \"Feature\", "
+                + "\"geometry\": {\"type\": \"LineString\", \"coordinates\": [[9223372036854775808, 1], [0, 1]]}},"
+                + "{\"type\": \"Feature\", \"geometry\": {\"type\": \"MultiPoint\", \"coordinates\": [[2, 3]]}}]}");
+        Geometry g = GeometryFiles.read(big, false);
+        assertEquals(9.223372036854775808e18, g.getGeometryN(0).getCoordinates()[0].x);
+        assertEquals(1, g.getGeometryN(1).getNumGeometries());
         // an empty coordinates array is an empty geometry (RFC 7946 3.1), not an error
         Path emptyCoordinates = dir.resolve("e.geojson");
         Files.writeString(emptyCoordinates, "{\"type\": \"Polygon\", \"coordinates\": []}");

@@ -153,10 +153,11 @@ class SegmentDistancesTest {
         }
         assertTrue(zero > 750 && zero < 2500, "boxes that meet an obstacle: " + zero);
         assertEquals(2.0, map.distance(new Envelope(44, 46, 4, 6)), 1e-12, "in the hole, 2 m from its sides");
-        // a box corner exactly on an edge (orientation 0 in exact arithmetic) touches: 0, not a rounding's 1e-17
-        GeometricMap triangle = GeometricMap.of(F.createPolygon(new Coordinate[] {new Coordinate(0.1, 0.8),
-            new Coordinate(0.6, 1), new Coordinate(0.4, 1.4), new Coordinate(0.1, 0.8)}));
-        assertEquals(0.0, triangle.distance(new Envelope(0, 0.2, 1.0, 1.2)));
+        // a box corner exactly on an edge (orientation 0 in exact arithmetic) touches: 0, not the 2.3e-17 of a
+        // floating-point segment distance
+        GeometricMap triangle = GeometricMap.of(F.createPolygon(new Coordinate[] {new Coordinate(2.1, 0.1 * 3),
+            new Coordinate(0.1 * 24, 0.1 * 27), new Coordinate(0, 0.1 * 23), new Coordinate(2.1, 0.1 * 3)}));
+        assertEquals(0.0, triangle.distance(new Envelope(0.1 * 23, 2.6, 1.5, 0.1 * 19)));
         assertEquals(0.0, map.distance(new Envelope(49, 49.5, 9, 9.5)), "inside");
         assertThrows(IllegalArgumentException.class, () -> map.distance(new Envelope()));
     }

@@ -33,9 +33,10 @@ import org.jgrapht.Graph;
  */
 public final class Nav2RouteGeoJson {
 
-    /** Text after the JSON value is refused. */
+    /** Text after the JSON value, and a key twice in one object, are refused. */
     private static final ObjectMapper JSON = new ObjectMapper().enable(
-            com.fasterxml.jackson.databind.DeserializationFeature.FAIL_ON_TRAILING_TOKENS);
+            com.fasterxml.jackson.databind.DeserializationFeature.FAIL_ON_TRAILING_TOKENS).enable(
+                    com.fasterxml.jackson.core.JsonParser.Feature.STRICT_DUPLICATE_DETECTION);
 
     private Nav2RouteGeoJson() {
     }
