@@ -183,6 +183,12 @@ class RouteCommandTest {
         assertEquals("[[false,false,false,false,false],[false,false,false,false,false],[false,false,false,false,"
                 + "false],[false,false,false,false,false],[false,false,false,false,false]]",
                 new ObjectMapper().readTree(Files.readString(out3)).get("grid").toString());
+        // a file name near the usual 255-byte limit: the temporary file's name must still fit
+        Path longName = dir.resolve("n".repeat(240) + ".json");
+        DemoCommandTest.Result named = DemoCommandTest.run("navgrid", wkt.toString(), "--radius", "0.3", "--field",
+                "4,3", "--out", longName.toString());
+        assertEquals(0, named.code(), named.err());
+        assertTrue(Files.isRegularFile(longName));
         // an output that cannot be written: one line naming it, exit 1
         if (Files.isDirectory(Path.of("/proc"))) {
             DemoCommandTest.Result unwritable = DemoCommandTest.run("navgrid", wkt.toString(), "--radius", "0.3",
