@@ -126,6 +126,25 @@ class RouteCommandTest {
         assertEquals(2, DemoCommandTest.run("roadmap", SANDBOX, "--radius", "0.2", "--out", "x.txt").code());
     }
 
+    /**
+     * Round a pillar of tb3_sandbox the roadmap's cheapest route goes north, and shortening cannot bring it south,
+     * where the grid optimum is (1.507 m): the route round the other side is shortened too, and kept (1.684 m; the
+     * northern one alone gave 1.962 m, 1.30x the optimum).
+     */
+    @Test
+    void hybridRoute_takesTheShorterSideOfAPillar() throws IOException {
+        DemoCommandTest.Result hybrid = DemoCommandTest.run("route", SANDBOX, "--radius", "0.2", "--from",
+                "1.775,0.275", "--to", "0.775,-0.325", "--json");
+        DemoCommandTest.Result grid = DemoCommandTest.run("route", SANDBOX, "--radius", "0.2", "--planner", "grid",
+                "--from", "1.775,0.275", "--to", "0.775,-0.325", "--json");
+        assertEquals(0, hybrid.code(), hybrid.err());
+        assertEquals(0, grid.code(), grid.err());
+        double h = new ObjectMapper().readTree(hybrid.out()).get("length").asDouble();
+        double g = new ObjectMapper().readTree(grid.out()).get("length").asDouble();
+        assertEquals(1.5071, g, 1e-3);
+        assertTrue(h < 1.15 * g, "hybrid " + h + " against the grid's " + g);
+    }
+
     @Test
     void navgrid_writesPathPlannersLayout() throws IOException {
         Path out = dir.resolve("navgrid.json");

@@ -34,8 +34,8 @@ import org.jgrapht.Graph;
  * roadmap is found by A* (the Euclidean heuristic: roadmap connections are searched by their length); (4) the
  * resulting polyline is shortened by collision-checked shortcuts and pulled taut around the corners
  * ({@link Mode#HYBRID}); so is a second route, with the first one's connections made three times dearer (the way
- * round the other side of an obstacle, which shortening cannot reach), and the shorter of the two is kept. Every segment of the
- * result lies in the free configuration space: the cells left free by conservative disc inflation
+ * round the other side of an obstacle, which shortening cannot reach), and the shorter of the two is kept. Every
+ * segment of the result lies in the free configuration space: the cells left free by conservative disc inflation
  * ({@code sdf >= r + √2/2·Δ}, unknown cells are obstacles), so that every point of the path is at least r from
  * every obstacle cell centre; every segment of a result is checked. Roadmap connections with a segment outside
  * it are not used. When the roadmap gives no route (a foreign roadmap that misses a region, or a one-way roadmap
