@@ -140,37 +140,52 @@ public final class PolygonRasterizer {
         if (options.rule() == RasterRule.CENTER) {
             return;
         }
-        // the cells the boundaries (and lines) pass through, by the exact traversal in grid units
+        // the cells the boundaries (and lines) pass through, by the exact traversal in grid units; for ANY, of a
+        // polygon's boundary only the cells whose open square it enters (then polygon interior lies in it too), so
+        // that an edge along a cell edge marks the cells on its inner side alone
         boolean[] boundary = new boolean[codes.length];
+        boolean[] any = options.rule() == RasterRule.ANY ? new boolean[codes.length] : null;
+        int ringCount = outlines.size();
+        Coordinate[] cell = {new Coordinate(), new Coordinate(), new Coordinate(), new Coordinate()};
         for (LineString line : lines) {
             outlines.add(ringCoordinates(line, g));
         }
         double res = g.resolution();
         int rows = g.rows();
         int cols = g.cols();
-        for (double[] xy : outlines) {
+        for (int o = 0; o < outlines.size(); o++) {
+            double[] xy = outlines.get(o);
+            boolean ring = o < ringCount;
             for (int i = 0; i + 3 < xy.length; i += 2) {
                 double x0 = (xy[i] - ox) / res;
                 double y0 = (xy[i + 1] - oy) / res;
                 double x1 = (xy[i + 2] - ox) / res;
                 double y1 = (xy[i + 3] - oy) / res;
+                Coordinate a = new Coordinate(x0, y0);
+                Coordinate b = new Coordinate(x1, y1);
                 RayTracer.traverse(x0, y0, x1, y1, RayTracer.Traversal.EXACT, (row, col) -> {
                     if (g.contains(row, col)) {
                         boundary[row * cols + col] = true;
+                        if (any != null && (!ring || entersCell(x0, y0, x1, y1, row, col, a, b, cell))) {
+                            any[row * cols + col] = true;
+                        }
                     }
                     return true;
                 });
-                // the grid's outer edges are closed: points on them (or within EDGE_SLACK outside) are in the edge
-                // cells, so that a wall along the map's right or top edge is not lost to the half-open cells
-                markEdge(x0, y0, x1, y1, -EDGE_SLACK, 0, rows, r -> boundary[r * cols] = true);
-                markEdge(x0, y0, x1, y1, cols, cols + EDGE_SLACK, rows, r -> boundary[r * cols + cols - 1] = true);
-                markEdge(y0, x0, y1, x1, -EDGE_SLACK, 0, cols, c -> boundary[c] = true);
-                markEdge(y0, x0, y1, x1, rows, rows + EDGE_SLACK, cols, c -> boundary[(rows - 1) * cols + c] = true);
+                if (any != null && !ring) {
+                    // the grid's outer edges are closed: points of a line on them (or within EDGE_SLACK outside)
+                    // are in the edge cells, so that a wall along the map's right or top edge is not lost to the
+                    // half-open cells
+                    markEdge(x0, y0, x1, y1, -EDGE_SLACK, 0, rows, r -> any[r * cols] = true);
+                    markEdge(x0, y0, x1, y1, cols, cols + EDGE_SLACK, rows, r -> any[r * cols + cols - 1] = true);
+                    markEdge(y0, x0, y1, x1, -EDGE_SLACK, 0, cols, c -> any[c] = true);
+                    markEdge(y0, x0, y1, x1, rows, rows + EDGE_SLACK, cols, c -> any[(rows - 1) * cols + c] = true);
+                }
             }
         }
-        if (options.rule() == RasterRule.ANY) {
+        if (any != null) {
             for (int i = 0; i < codes.length; i++) {
-                if (boundary[i]) {
+                if (any[i]) {
                     codes[i] = occupied;
                 }
             }
@@ -195,6 +210,55 @@ public final class PolygonRasterizer {
                 }
             }
         }
+    }
+
+    /**
+     * Whether segment (x0, y0)-(x1, y1), grid units, meets the open square of cell (row, col): at once when the
+     * middle of its part in the closed square, computed in floating point, lies 1e-9 inside (the rounding is far
+     * below that), else by JTS's robust orientation predicate on a and b (the same points), the square's corners
+     * written into q.
+     */
+    private static boolean entersCell(double x0, double y0, double x1, double y1, int row, int col, Coordinate a,
+            Coordinate b, Coordinate[] q) {
+        double dx = x1 - x0;
+        double dy = y1 - y0;
+        double t0 = 0;
+        double t1 = 1;
+        double[] p = {-dx, dx, -dy, dy};
+        double[] d = {x0 - col, col + 1 - x0, y0 - row, row + 1 - y0};
+        for (int k = 0; k < 4 && t0 <= t1; k++) {
+            if (p[k] == 0) {
+                if (d[k] < 0) {
+                    t1 = -1;
+                }
+            } else if (p[k] < 0) {
+                t0 = Math.max(t0, d[k] / p[k]);
+            } else {
+                t1 = Math.min(t1, d[k] / p[k]);
+            }
+        }
+        if (t0 <= t1) {
+            double t = (t0 + t1) / 2;
+            double mx = x0 + t * dx;
+            double my = y0 + t * dy;
+            if (mx > col + 1e-9 && mx < col + 1 - 1e-9 && my > row + 1e-9 && my < row + 1 - 1e-9) {
+                return true;
+            }
+        }
+        return SquareCover.meetsOpen(cellSquare(q, row, col), a, b);
+    }
+
+    /** The corners of cell (row, col) in grid units, counterclockwise, into {@code q}. */
+    private static Coordinate[] cellSquare(Coordinate[] q, int row, int col) {
+        q[0].x = col;
+        q[0].y = row;
+        q[1].x = col + 1;
+        q[1].y = row;
+        q[2].x = col + 1;
+        q[2].y = row + 1;
+        q[3].x = col;
+        q[3].y = row + 1;
+        return q;
     }
 
     /**

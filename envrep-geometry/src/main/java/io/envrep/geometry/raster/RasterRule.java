@@ -14,12 +14,14 @@ public enum RasterRule {
      */
     CENTER,
     /**
-     * Every cell that contains a point of the geometry, with the grid's half-open cells ({@code [c, c + 1) x
-     * [r, r + 1)}) but its outer edges closed (a point on the grid's right or top edge, or within 1e-9 cells outside
-     * any edge, is in the edge cell, so a wall along the map's edge stays in it): the CENTER cells plus every cell
-     * the polygon boundaries (and line strings) pass through, by the exact ray traversal. Conservative: the marked
-     * cells cover the whole geometry within the grid. A boundary along a cell edge inside the grid marks the cells
-     * on its +x or +y side too (they contain its points). Lines are allowed.
+     * Every cell that meets a polygon's interior (its open square does) or that a line passes through: the CENTER
+     * cells, plus the cells whose open square a polygon boundary enters (tested with JTS's robust orientation
+     * predicate in grid units), plus, for line strings, every cell of the grid's half-open cells
+     * ({@code [c, c + 1) x [r, r + 1)}) that contains a point of the line, by the exact ray traversal, with the
+     * grid's outer edges closed (a point on the grid's right or top edge, or within 1e-9 cells outside any edge, is
+     * in the edge cell, so a wall along the map's edge stays in it). Conservative: the marked cells, closed, cover
+     * the whole geometry within the grid; a polygon edge along a cell edge marks only the cells on its inner side,
+     * so a grid-aligned polygon gives exactly its cells. Lines are allowed.
      */
     ANY,
     /**

@@ -151,7 +151,7 @@ final class SquareCover {
      * disjoint iff both ends lie on or outside the line of an edge of q, or all of q's corners lie on one closed
      * side of ab's line.
      */
-    private static boolean meetsOpen(Coordinate[] q, Coordinate a, Coordinate b) {
+    static boolean meetsOpen(Coordinate[] q, Coordinate a, Coordinate b) {
         for (int k = 0; k < 4; k++) {
             Coordinate p0 = q[k];
             Coordinate p1 = q[(k + 1) & 3];

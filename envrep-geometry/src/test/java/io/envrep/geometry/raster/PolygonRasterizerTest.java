@@ -112,9 +112,22 @@ class PolygonRasterizerTest {
                     }
                 }
             }
+            // the marked cells, closed, cover the geometry: each vertex lies in the closed square of a marked cell
             for (Coordinate v : p.getCoordinates()) {
-                g.worldToCell(new WorldPoint(v.x, v.y)).ifPresent(cell -> assertTrue(any.isOccupied(cell.row(),
-                        cell.col()), "ANY covers vertex " + v));
+                double[] gv = g.worldToGrid(new WorldPoint(v.x, v.y));
+                double cx = gv[0] / 0.1;
+                double cy = gv[1] / 0.1;
+                boolean covered = false;
+                boolean inGrid = false;
+                for (int r = (int) Math.floor(cy - 1e-9); r <= (int) Math.floor(cy + 1e-9); r++) {
+                    for (int c = (int) Math.floor(cx - 1e-9); c <= (int) Math.floor(cx + 1e-9); c++) {
+                        if (g.contains(r, c)) {
+                            inGrid = true;
+                            covered |= any.isOccupied(r, c);
+                        }
+                    }
+                }
+                assertTrue(!inGrid || covered, "ANY covers vertex " + v);
             }
             assertTrue(any.count(CellState.OCCUPIED) >= center.count(CellState.OCCUPIED));
         }
@@ -173,6 +186,50 @@ class PolygonRasterizerTest {
     private static Polygon box(double x0, double y0, double x1, double y1) {
         return F.createPolygon(new Coordinate[] {new Coordinate(x0, y0), new Coordinate(x1, y0), new Coordinate(x1,
             y1), new Coordinate(x0, y1), new Coordinate(x0, y0)});
+    }
+
+    /**
+     * ANY on polygons equals its definition cell by cell: the cells whose open square meets the polygon, i.e. whose
+     * interior meets its interior (JTS's relate, DE-9IM {@code T********}, as the oracle), on seeded random
+     * polygons with vertices on a lattice of half a cell (edges along cell edges and through corners), on grids
+     * whose cell corners are exact; and a grid-aligned square gives exactly its cells, on no side more.
+     */
+    @Test
+    void any_onPolygons_marksTheCellsWhoseOpenSquareMeetsThem() {
+        Random random = new Random(5L);
+        PolygonRasterizer anyRule = PolygonRasterizer.of(new PolygonRasterizer.Options(RasterRule.ANY,
+                CenterArithmetic.STANDARD));
+        GridGeometry g = new GridGeometry(40, 40, 0.25, Pose2D.ofPosition(-2, -1));
+        int marked = 0;
+        for (int k = 0; k < 40; k++) {
+            Polygon p = randomPolygon(random, 3, 4, 3.5, false);
+            Coordinate[] cs = p.getCoordinates();
+            for (Coordinate c : cs) {
+                c.x = Math.round(c.x * 8) / 8.0;
+                c.y = Math.round(c.y * 8) / 8.0;
+            }
+            p = F.createPolygon(cs);
+            if (!p.isValid()) {
+                continue;
+            }
+            OccupancyGrid any = anyRule.apply(p, g);
+            for (int r = 0; r < 40; r++) {
+                for (int c = 0; c < 40; c++) {
+                    double x = -2 + c * 0.25;
+                    double y = -1 + r * 0.25;
+                    Polygon square = F.createPolygon(new Coordinate[] {new Coordinate(x, y), new Coordinate(x + 0.25, y),
+                        new Coordinate(x + 0.25, y + 0.25), new Coordinate(x, y + 0.25), new Coordinate(x, y)});
+                    boolean expected = square.relate(p, "T********");
+                    assertEquals(expected, any.isOccupied(r, c), "polygon " + k + " at " + r + ", " + c + ": " + p);
+                    marked += expected ? 1 : 0;
+                }
+            }
+        }
+        assertTrue(marked > 5000, "marked " + marked);
+        OccupancyGrid box = anyRule.apply(F.createPolygon(new Coordinate[] {new Coordinate(1, 1), new Coordinate(2, 1),
+            new Coordinate(2, 2), new Coordinate(1, 2), new Coordinate(1, 1)}), GridGeometry.of(6, 6, 0.5));
+        assertEquals(4, box.count(CellState.OCCUPIED));
+        assertTrue(box.isOccupied(2, 2) && box.isOccupied(3, 3) && !box.isOccupied(4, 4) && !box.isOccupied(1, 1));
     }
 
     @Test
