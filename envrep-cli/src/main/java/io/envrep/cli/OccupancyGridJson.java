@@ -67,8 +67,9 @@ final class OccupancyGridJson {
 
     static OccupancyValues read(InputStream in, String source, ReadLimits limits) throws IOException {
         double resolution = Double.NaN;
-        long width = -1;
-        long height = -1;
+        // (Long.MIN_VALUE: not given)
+        long width = Long.MIN_VALUE;
+        long height = Long.MIN_VALUE;
         double[] position = {0, 0};
         double[] quaternion = {0, 0, 0, 1};
         byte[] data = null;
@@ -103,33 +104,35 @@ final class OccupancyGridJson {
                     }
                 } else if ("data".equals(field)) {
                     // sized by 'info' when it came first (the usual order); else grown, within the limit
-                    sized = width >= 0 && height >= 0;
+                    sized = width != Long.MIN_VALUE && height != Long.MIN_VALUE;
                     if (sized) {
                         limits.check(source + ": info", width, height);
                     }
                     expect(p, p.currentToken() == JsonToken.START_ARRAY, source, "'data' to be a list of int8 values");
-                    data = new byte[sized ? (int) (width * height) : (int) Math.min(1024, limits.maxCells())];
+                    // grown as the values come (to width x height at most), so that a header claiming a huge grid
+                    // over a short list allocates no more than the list
+                    long cap = sized ? width * height : limits.maxCells();
+                    data = new byte[(int) Math.min(1024, cap)];
                     while (p.nextToken() != JsonToken.END_ARRAY) {
                         long v = integer(p, source, "data[" + count + "]");
                         if (v < -1 || v > 100) {
                             throw error(p, source, "data[" + count + "] is " + v + "; expected -1 or 0..100");
                         }
                         if (count >= data.length) {
-                            if (sized) {
-                                throw error(p, source, "'data' has more than width x height = " + data.length
-                                        + " values");
+                            if (count >= cap) {
+                                throw error(p, source, sized ? "'data' has more than width x height = " + cap
+                                        + " values" : "'data' has more than the limit of " + cap + " cells");
                             }
-                            if (count >= limits.maxCells()) {
-                                throw error(p, source, "'data' has more than the limit of " + limits.maxCells()
-                                        + " cells");
-                            }
-                            data = Arrays.copyOf(data, (int) Math.min(limits.maxCells(), 2L * data.length));
+                            data = Arrays.copyOf(data, (int) Math.min(cap, 2L * data.length));
                         }
                         data[count++] = (byte) v;
                     }
                 } else {
                     p.skipChildren();
                 }
+            }
+            if (p.nextToken() != null) {
+                throw error(p, source, "text after the message; expected one JSON object");
             }
         } catch (com.fasterxml.jackson.core.exc.InputCoercionException e) {
             JsonLocation l = e.getLocation();
@@ -143,21 +146,19 @@ final class OccupancyGridJson {
         if (data == null) {
             throw new MapFormatException(source + ": missing 'data'; expected a nav_msgs/OccupancyGrid message");
         }
-        if (!sized) {
-            if (width < 0 || height < 0) {
-                throw new MapFormatException(source + ": missing info.width or info.height; expected a "
-                        + "nav_msgs/OccupancyGrid message");
-            }
-            limits.check(source + ": info", width, height);
-            if (count != width * height) {
-                throw new MapFormatException(source + ": 'data' has " + count + " values; expected width x height = "
-                        + width * height);
-            }
-            data = Arrays.copyOf(data, count);
+        if (width == Long.MIN_VALUE || height == Long.MIN_VALUE) {
+            throw new MapFormatException(source + ": missing info.width or info.height; expected a "
+                    + "nav_msgs/OccupancyGrid message");
         }
-        if (count != data.length) {
+        if (!sized) {
+            limits.check(source + ": info", width, height);
+        }
+        if (count != width * height) {
             throw new MapFormatException(source + ": 'data' has " + count + " values; expected width x height = "
-                    + data.length);
+                    + width * height);
+        }
+        if (data.length != count) {
+            data = Arrays.copyOf(data, count);
         }
         if (!(resolution > 0) || !Double.isFinite(resolution)) {
             throw new MapFormatException(source + ": info.resolution must be finite and > 0, got " + resolution);

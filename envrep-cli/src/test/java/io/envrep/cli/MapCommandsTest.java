@@ -221,7 +221,7 @@ class MapCommandsTest {
 
     /** JSON objects are unordered: 'data' before 'info' (as sorted keys put it) reads the same grid. */
     @Test
-    void convert_jsonWithDataBeforeInfo_readsTheSameGrid() throws IOException {
+    void convert_jsonWithDataBeforeInfo_readsTheSameGrid() throws IOException, InterruptedException {
         Path json = dir.resolve("t.json");
         assertEquals(0, run("convert", TEN.toString(), json.toString()).code());
         JsonNode tree = new ObjectMapper().readTree(json.toFile());
@@ -245,6 +245,32 @@ class MapCommandsTest {
         DemoCommandTest.Result over = run("info", sorted.toString(), "--max-cells", "4");
         assertEquals(3, over.code());
         assertTrue(over.err().contains("'data' has more than the limit of 4 cells"), over.err());
+        // a header claiming 28000 x 28000 over three values is refused without allocating the 784 MB it claims
+        Files.writeString(sorted, "{\"info\": {\"resolution\": 1, \"width\": 28000, \"height\": 28000}, "
+                + "\"data\": [0, 0, 0]}");
+        DemoCommandTest.Result claim = run("info", sorted.toString());
+        assertEquals(3, claim.code());
+        assertTrue(claim.err().contains("'data' has 3 values; expected width x height = 784000000"), claim.err());
+        // and in a JVM of 128 MB with the cell limit raised above the claim, where allocating the claim would run out
+        // of memory (exit 1)
+        String modules = System.getProperty("jdk.module.path");
+        if (modules != null) {
+            Process small = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
+                    "-Xmx128m", "-p", modules, "-m", "io.envrep.cli/io.envrep.cli.Main", "info", sorted.toString(), "--max-cells", "800000000")
+                    .redirectErrorStream(true).start();
+            String output = new String(small.getInputStream().readAllBytes(), java.nio.charset.StandardCharsets.UTF_8);
+            assertEquals(3, small.waitFor(), output);
+            assertTrue(output.contains("expected width x height = 784000000"), output);
+        }
+        // text after the message, and a negative width, are refused as such
+        Files.writeString(sorted, "{\"info\": {\"resolution\": 1, \"width\": 1, \"height\": 1}, \"data\": [0]} {}");
+        DemoCommandTest.Result after = run("info", sorted.toString());
+        assertEquals(3, after.code());
+        assertTrue(after.err().contains("text after the message"), after.err());
+        Files.writeString(sorted, "{\"info\": {\"resolution\": 1, \"width\": -2, \"height\": 1}, \"data\": [0]}");
+        DemoCommandTest.Result negative = run("info", sorted.toString());
+        assertEquals(3, negative.code());
+        assertTrue(negative.err().contains("-2") && !negative.err().contains("missing"), negative.err());
     }
 
     /** The costmap's option errors name the option; footprints without area or turned inside out are refused. */

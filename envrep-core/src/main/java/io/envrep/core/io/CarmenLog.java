@@ -23,6 +23,11 @@ import java.util.zip.GZIPInputStream;
  */
 public final class CarmenLog {
 
+    /** The most readings a FLASER line may have. */
+    private static final int MAX_READINGS = 100_000;
+    /** The longest line read (100 000 readings of 20 characters and the other fields fit easily). */
+    static final int MAX_LINE_CHARS = 4 << 20;
+
     /** Receives the scans of a log in order. */
     @FunctionalInterface
     public interface ScanConsumer {
@@ -79,20 +84,26 @@ public final class CarmenLog {
         String line;
         long lineNo = 0;
         long scans = 0;
-        while ((line = reader.readLine()) != null) {
+        Lines lines = new Lines(reader, source);
+        while ((line = lines.next(lineNo + 1)) != null) {
             lineNo++;
-            if (!line.startsWith("FLASER")) {
+            String text = line.strip();
+            if (!text.startsWith("FLASER")) {
                 continue;
             }
-            String[] t = line.trim().split(" +");
+            String[] t = text.split("[ \t]+");
+            if (!t[0].equals("FLASER")) {
+                continue;
+            }
             if (t.length < 2) {
                 throw new MapFormatException(source + ": line " + lineNo + ": FLASER without a reading count");
             }
-            int n = (int) integer(t[1], source, lineNo, 2);
-            if (n < 1 || n > 100_000) {
-                throw new MapFormatException(source + ": line " + lineNo + ": reading count " + n
-                        + " out of range; expected 1..100000");
+            long count = integer(t[1], source, lineNo, 2);
+            if (count < 1 || count > MAX_READINGS) {
+                throw new MapFormatException(source + ": line " + lineNo + ": reading count " + count
+                        + " out of range; expected 1.." + MAX_READINGS);
             }
+            int n = (int) count;
             if (t.length != n + 11) {
                 throw new MapFormatException(source + ": line " + lineNo + ": FLASER with " + n + " readings needs "
                         + (n + 11) + " fields, got " + t.length);
@@ -109,6 +120,63 @@ public final class CarmenLog {
             scans++;
         }
         return scans;
+    }
+
+    /**
+     * The lines of a log, read in blocks (not a character at a time), each refused once it passes
+     * {@link #MAX_LINE_CHARS}: a log without line breaks would otherwise be read whole into one string.
+     */
+    private static final class Lines {
+        private final BufferedReader reader;
+        private final String source;
+        private final char[] block = new char[1 << 16];
+        private int at;
+        private int end;
+        private boolean skipLineFeed;
+
+        Lines(BufferedReader reader, String source) {
+            this.reader = reader;
+            this.source = source;
+        }
+
+        /** The next line without its terminator ({@code \n}, {@code \r\n} or {@code \r}), or null at the end. */
+        String next(long lineNo) throws IOException {
+            StringBuilder line = null;
+            while (true) {
+                if (at == end) {
+                    end = reader.read(block, 0, block.length);
+                    at = 0;
+                    if (end <= 0) {
+                        end = 0;
+                        return line == null ? null : line.toString();
+                    }
+                }
+                if (skipLineFeed) {
+                    skipLineFeed = false;
+                    if (block[at] == '\n') {
+                        at++;
+                        continue;
+                    }
+                }
+                int from = at;
+                while (at < end && block[at] != '\n' && block[at] != '\r') {
+                    at++;
+                }
+                if (line == null) {
+                    line = new StringBuilder();
+                }
+                if (line.length() + (at - from) > MAX_LINE_CHARS) {
+                    throw new MapFormatException(source + ": line " + lineNo + ": longer than " + MAX_LINE_CHARS
+                            + " characters; a FLASER line of " + MAX_READINGS + " readings is far shorter");
+                }
+                line.append(block, from, at - from);
+                if (at < end) {
+                    skipLineFeed = block[at] == '\r';
+                    at++;
+                    return line.toString();
+                }
+            }
+        }
     }
 
     private static double number(String s, String source, long line, int field) {

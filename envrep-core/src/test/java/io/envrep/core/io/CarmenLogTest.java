@@ -70,5 +70,18 @@ class CarmenLogTest {
         Files.writeString(log, "FLASER many 1 2\n");
         e = assertThrows(MapFormatException.class, () -> CarmenLog.read(log, 50, (s, l) -> { }));
         assertTrue(e.getMessage().contains("'many' is not an integer reading count"), e.getMessage());
+        // a count beyond an int is reported as written, not wrapped round
+        Files.writeString(log, "FLASER 999999999999 1 2 3\n");
+        e = assertThrows(MapFormatException.class, () -> CarmenLog.read(log, 50, (s, l) -> { }));
+        assertEquals(log + ": line 1: reading count 999999999999 out of range; expected 1..100000", e.getMessage());
+        // tabs and leading spaces separate fields too: the field numbers stay right
+        Files.writeString(log, "  FLASER\t2 1.0\tx 0 0 0 0 0 0 0 h 0\n");
+        e = assertThrows(MapFormatException.class, () -> CarmenLog.read(log, 50, (s, l) -> { }));
+        assertEquals(log + ": line 1, field 4: 'x' is not a finite number", e.getMessage());
+        // a log without line breaks is refused at the line limit, not read whole into memory
+        Files.write(log, ("ODOM " + "9".repeat(CarmenLog.MAX_LINE_CHARS)).getBytes(StandardCharsets.US_ASCII));
+        e = assertThrows(MapFormatException.class, () -> CarmenLog.read(log, 50, (s, l) -> { }));
+        assertEquals(log + ": line 1: longer than " + CarmenLog.MAX_LINE_CHARS + " characters; a FLASER line of "
+                + "100000 readings is far shorter", e.getMessage());
     }
 }
