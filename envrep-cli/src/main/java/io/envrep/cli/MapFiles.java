@@ -58,7 +58,7 @@ final class MapFiles {
                 }
                 case "csv": {
                     double res = requireResolution(in, path);
-                    try (Reader r = Files.newBufferedReader(path, StandardCharsets.US_ASCII)) {
+                    try (Reader r = Files.newBufferedReader(path, StandardCharsets.UTF_8)) {
                         return new Loaded(OccupancyValues.of(SeedCsv.readGrid(r, path.toString(), res, in.origin,
                                 in.limits())),
                                 List.of(path));

@@ -419,5 +419,15 @@ class MapCommandsTest {
         DemoCommandTest.Result ok = run("info", csv.toString(), "--resolution", "0.05", "--origin", "1,2,0", "--json");
         assertEquals(0, ok.code(), ok.err());
         assertEquals(1.0, new ObjectMapper().readTree(ok.out()).get("origin").get("x").asDouble());
+        // a byte order mark is skipped; a byte that is not UTF-8 is bad data on its line (exit 3), not an I/O error
+        Files.write(csv, new byte[] {(byte) 0xEF, (byte) 0xBB, (byte) 0xBF, '0', ',', '1', '\n', '1', ',', '0', '\n'});
+        DemoCommandTest.Result bom = run("info", csv.toString(), "--resolution", "1", "--json");
+        assertEquals(0, bom.code(), bom.err());
+        assertEquals(2, new ObjectMapper().readTree(bom.out()).get("occupied").asInt());
+        Files.write(csv, new byte[] {'0', ',', '1', '\n', '1', ',', (byte) 0xE9, '\n'});
+        DemoCommandTest.Result latin = run("info", csv.toString(), "--resolution", "1");
+        assertEquals(3, latin.code(), latin.err());
+        assertEquals("envrep: " + csv + ": at or after line 1: not text in the file's encoding (UTF-8 for the command "
+                + "line); expected comma-separated cell values 0, 1 or -1\n", latin.err());
     }
 }

@@ -311,9 +311,15 @@ public final class RosMap {
     public static Metadata readMetadata(Path yaml) throws IOException {
         Object doc;
         try (InputStream in = Files.newInputStream(yaml)) {
-            doc = new Yaml(new SafeConstructor(new LoaderOptions())).load(in);
+            // a key given twice is refused (SnakeYAML would keep the last and log a warning)
+            LoaderOptions options = new LoaderOptions();
+            options.setAllowDuplicateKeys(false);
+            doc = new Yaml(new SafeConstructor(options)).load(in);
         } catch (YAMLException e) {
-            throw new MapFormatException(yaml + ": not valid YAML: " + e.getMessage().replace('\n', ' '));
+            if (e.getCause() instanceof java.nio.charset.CharacterCodingException) {
+                throw new MapFormatException(yaml + ": not UTF-8 text; expected a map_server YAML file");
+            }
+            throw new MapFormatException(yaml + ": not valid YAML: " + e.getMessage().replaceAll("\\s+", " ").trim());
         }
         if (!(doc instanceof Map)) {
             throw new MapFormatException(yaml + ": expected a YAML mapping with keys image, resolution, origin, "

@@ -182,8 +182,12 @@ public final class SeedCsv {
         long cells = 0;
         String line;
         int lineNo = 0;
-        while ((line = reader.readLine()) != null) {
+        while ((line = nextLine(reader, source, lineNo + 1)) != null) {
             lineNo++;
+            if (lineNo == 1 && line.startsWith("\uFEFF")) {
+                // a byte order mark
+                line = line.substring(1);
+            }
             if (line.isEmpty()) {
                 throw new IllegalArgumentException(source + ": line " + lineNo
                         + ": empty line; expected comma-separated cell values 0, 1 or -1");
@@ -230,5 +234,16 @@ public final class SeedCsv {
             System.arraycopy(rows.get(r), 0, dst, r * cols, cols);
         }
         return b.build();
+    }
+
+    /** The next line, or null at the end; text the reader cannot decode is bad data. */
+    private static String nextLine(BufferedReader reader, String source, int lineNo) throws IOException {
+        try {
+            return reader.readLine();
+        } catch (java.nio.charset.CharacterCodingException e) {
+            // (the reader decodes a block ahead, so the bad byte is on this line or a later one)
+            throw new MapFormatException(source + ": at or after line " + lineNo + ": not text in the file's "
+                    + "encoding (UTF-8 for the command line); expected comma-separated cell values 0, 1 or -1");
+        }
     }
 }

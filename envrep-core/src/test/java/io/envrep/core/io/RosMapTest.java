@@ -361,6 +361,7 @@ class RosMapTest {
             Arguments.of("image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.5\nfree_thresh: 0.5", "free_thresh must be below occupied_thresh"),
             Arguments.of("image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: fuzzy", "key 'mode': expected trinary, scale or raw, got fuzzy"),
             Arguments.of("image: [m.pgm", "not valid YAML"),
+            Arguments.of("image: m.pgm\nresolution: 1\nresolution: 2\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196", "found duplicate key resolution"),
             Arguments.of("image: gone.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196", "image 'gone.pgm' not found"));
     }
 
@@ -372,6 +373,14 @@ class RosMapTest {
         MapFormatException e = assertThrows(MapFormatException.class, () -> RosMap.read(dir.resolve("m.yaml")));
         assertTrue(e.getMessage().startsWith(dir.resolve("m.yaml").toString() + ": "), e.getMessage());
         assertTrue(e.getMessage().contains(message), e.getMessage());
+    }
+
+    @Test
+    void read_yamlNotUtf8_isRefusedInOneLine() throws IOException {
+        writePgm(dir.resolve("m.pgm"), new byte[] {0}, 1, 1);
+        Files.write(dir.resolve("m.yaml"), "image: m\u00e9.pgm\n".getBytes(StandardCharsets.ISO_8859_1));
+        MapFormatException e = assertThrows(MapFormatException.class, () -> RosMap.read(dir.resolve("m.yaml")));
+        assertEquals(dir.resolve("m.yaml") + ": not UTF-8 text; expected a map_server YAML file", e.getMessage());
     }
 
     @Test
