@@ -37,6 +37,12 @@ final class AtomicOutputs {
      * @return this
      */
     AtomicOutputs add(Path target, Content content) {
+        for (Path other : outputs.keySet()) {
+            if (other.toAbsolutePath().normalize().equals(target.toAbsolutePath().normalize())) {
+                throw new CliException(CliException.USAGE, target + ": named for two outputs; expected a file of its "
+                        + "own for each");
+            }
+        }
         outputs.put(target, content);
         return this;
     }

@@ -84,7 +84,11 @@ final class RoadmapCommand implements Callable<Integer> {
         try {
             options = new VoronoiRoadmap.Options(radius, minAngle, minDeadEnd == null ? 2 * radius : minDeadEnd);
         } catch (IllegalArgumentException e) {
-            throw new ParameterException(spec.commandLine(), e.getMessage());
+            // name the option the library's message is about
+            String m = e.getMessage();
+            String option = m.startsWith("radius") ? "--radius" : m.startsWith("minimum separation") ? "--min-angle"
+                    : "--min-dead-end";
+            throw new ParameterException(spec.commandLine(), option + ": " + m);
         }
         MapFiles.Loaded loaded = MapFiles.read(map, input);
         long t0 = System.nanoTime();

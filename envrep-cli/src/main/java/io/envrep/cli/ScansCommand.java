@@ -99,14 +99,19 @@ final class ScansCommand implements Callable<Integer> {
             throw new ParameterException(spec.commandLine(), "--picture: " + picture + " must be a .png file");
         }
         LogOddsGrid grid = LogOddsGrid.growing(resolution, SensorModel.OCTOMAP);
-        boolean progress = !quiet && System.console() != null;
+        boolean progress = !quiet && Verbosity.stderrIsTerminal();
         PrintWriter err = spec.commandLine().getErr();
         long start = System.nanoTime();
         long[] updates = {0};
         long scans;
         try {
             scans = CarmenLog.read(log, rangeMax, (scan, line) -> {
-                updates[0] += grid.insert(scan, clearRange, traversal);
+                try {
+                    updates[0] += grid.insert(scan, clearRange, traversal);
+                } catch (IllegalArgumentException | IllegalStateException e) {
+                    // a pose or range the grid cannot take (too far, too many cells at this resolution)
+                    throw new CliException(CliException.DATA, log + ": line " + line + ": " + e.getMessage(), e);
+                }
                 if (progress && updates[0] > 0 && line % 500 == 0) {
                     err.print("\rscans: line " + line + ", " + (System.nanoTime() - start) / 1_000_000 + " ms");
                     err.flush();
@@ -125,7 +130,12 @@ final class ScansCommand implements Callable<Integer> {
         if (scans == 0) {
             throw new CliException(CliException.DATA, log + ": no FLASER lines; expected a CARMEN laser log");
         }
-        OccupancyGrid map = grid.trimmed(margin).toGrid();
+        OccupancyGrid map;
+        try {
+            map = grid.trimmed(margin).toGrid();
+        } catch (IllegalArgumentException e) {
+            throw new CliException(CliException.DATA, "--margin: " + e.getMessage(), e);
+        }
         AtomicOutputs outputs = new AtomicOutputs();
         MapFiles.addGrid(outputs, out, OccupancyValues.of(map), RosMap.Mode.TRINARY, RosMap.ImageFormat.PGM);
         if (picture != null) {

@@ -124,6 +124,14 @@ class RouteCommandTest {
         assertEquals(2, DemoCommandTest.run("route", SANDBOX, "--from", "0,0", "--to", "1,1").code(),
                 "a map needs --radius");
         assertEquals(2, DemoCommandTest.run("roadmap", SANDBOX, "--radius", "0.2", "--out", "x.txt").code());
+        for (String[] option : new String[][] {{"--radius", "-1"}, {"--min-angle", "0"}, {"--min-dead-end", "-1"}}) {
+            java.util.List<String> args = new java.util.ArrayList<>(java.util.List.of("roadmap", SANDBOX, "--radius",
+                    "0.2", "--out", dir.resolve("r.geojson").toString()));
+            args.addAll(java.util.List.of(option));
+            DemoCommandTest.Result r = DemoCommandTest.run(args.toArray(new String[0]));
+            assertEquals(2, r.code(), r.err());
+            assertTrue(r.err().startsWith("envrep: " + option[0] + ": "), r.err());
+        }
     }
 
     /**

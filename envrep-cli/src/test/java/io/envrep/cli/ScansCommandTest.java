@@ -87,6 +87,24 @@ class ScansCommandTest {
         assertEquals(j.get("cols").asInt() - 20, j0.get("cols").asInt());
         assertEquals(j.get("free").asInt(), j0.get("free").asInt());
         assertEquals(j.get("occupied").asInt(), j0.get("occupied").asInt());
+        // a margin wider than the growing grid's own (64 cells) is kept all the same
+        DemoCommandTest.Result wide = DemoCommandTest.run("scans", log.toString(), "--resolution", "0.05", "--out",
+                dir.resolve("wide.npy").toString(), "--margin", "100", "--json");
+        assertEquals(0, wide.code(), wide.err());
+        JsonNode jw = new ObjectMapper().readTree(wide.out());
+        assertEquals(j0.get("rows").asInt() + 200, jw.get("rows").asInt());
+        assertEquals(j0.get("cols").asInt() + 200, jw.get("cols").asInt());
+        DemoCommandTest.Result huge = DemoCommandTest.run("scans", log.toString(), "--resolution", "0.05", "--out",
+                dir.resolve("huge.npy").toString(), "--margin", "2000000000");
+        assertEquals(3, huge.code(), huge.err());
+        assertTrue(huge.err().startsWith("envrep: --margin: a margin of 2000000000 cells makes "), huge.err());
+        assertTrue(Files.notExists(dir.resolve("huge.npy")));
+        // one file named for both outputs is a usage error, and nothing is written
+        DemoCommandTest.Result same = DemoCommandTest.run("scans", log.toString(), "--resolution", "0.05", "--out",
+                dir.resolve("same.png").toString(), "--picture", dir.resolve("same.png").toString());
+        assertEquals(2, same.code(), same.err());
+        assertTrue(same.err().contains("named for two outputs"), same.err());
+        assertTrue(Files.notExists(dir.resolve("same.png")));
         DemoCommandTest.Result bad = DemoCommandTest.run("scans", log.toString(), "--resolution", "0.05", "--out",
                 dir.resolve("bad.npy").toString(), "--margin", "-1");
         assertEquals(2, bad.code(), bad.err());
@@ -109,5 +127,12 @@ class ScansCommandTest {
                 dir.resolve("m.yaml").toString()).code());
         assertEquals(2, DemoCommandTest.run("scans", log.toString(), "--resolution", "-1", "--out",
                 dir.resolve("m.yaml").toString()).code());
+        // a pose the grid cannot take is named by its file and line
+        Files.writeString(log, "# far away\n" + roomScan(2, 2, 0).replace(" 2.0 2.0 0.0 2.0 2.0 0.0 ", " 1e18 2.0 0.0 2.0 2.0 0.0 "));
+        DemoCommandTest.Result far = DemoCommandTest.run("scans", log.toString(), "--resolution", "0.05", "--out",
+                dir.resolve("m.yaml").toString());
+        assertEquals(3, far.code(), far.err());
+        assertTrue(far.err().startsWith("envrep: " + log + ": line 2: "), far.err());
+        assertFalse(Files.exists(dir.resolve("m.yaml")));
     }
 }

@@ -871,14 +871,16 @@ public final class LogOddsGrid {
     }
 
     /**
-     * A preset copy cut to the box of the observed cells plus {@code marginCells} on every side, clipped to this
-     * grid, with the same cells at the same world positions (the origin moves by whole cells, along the yaw). A
-     * growing grid keeps up to half its size as unobserved margin (it grows geometrically); this drops it. A grid
-     * with no observed cell gives a 1 x 1 copy of its cell (0, 0). O(cells).
+     * A preset copy cut to the box of the observed cells plus {@code marginCells} unobserved cells on every side
+     * (beyond this grid's edges too), with the same cells at the same world positions (the origin moves by whole
+     * cells, along the yaw). A growing grid keeps up to half its size as unobserved margin (it grows geometrically);
+     * this drops it. A grid with no observed cell gives a 1 x 1 copy of its cell (0, 0), with the margin round it.
+     * O(cells).
      *
      * @param marginCells unobserved cells to keep round the box, {@code >= 0}
      * @return the copy
-     * @throws IllegalArgumentException if marginCells is negative
+     * @throws IllegalArgumentException if marginCells is negative, or the copy would have more than
+     *                                  {@link GridGeometry#MAX_CELLS} cells
      */
     public LogOddsGrid trimmed(int marginCells) {
         if (marginCells < 0) {
@@ -906,24 +908,33 @@ public final class LogOddsGrid {
             r1 = 0;
             c0 = 0;
             c1 = 0;
-        } else {
-            r0 = Math.max(0, r0 - marginCells);
-            c0 = Math.max(0, c0 - marginCells);
-            r1 = (int) Math.min(rows - 1L, (long) r1 + marginCells);
-            c1 = (int) Math.min(cols - 1L, (long) c1 + marginCells);
+        }
+        long top = (long) r0 - marginCells;
+        long left = (long) c0 - marginCells;
+        long height = (long) r1 + marginCells - top + 1;
+        long width = (long) c1 + marginCells - left + 1;
+        if (height > Integer.MAX_VALUE || width > Integer.MAX_VALUE || height * width > GridGeometry.MAX_CELLS) {
+            throw new IllegalArgumentException("a margin of " + marginCells + " cells makes " + height + " x " + width
+                    + " cells, more than " + GridGeometry.MAX_CELLS);
         }
         double res = geometry.resolution();
         Pose2D o = geometry.origin();
         double cos = Math.cos(o.yaw());
         double sin = Math.sin(o.yaw());
-        double dx = c0 * res;
-        double dy = r0 * res;
-        GridGeometry cut = new GridGeometry(r1 - r0 + 1, c1 - c0 + 1, res, new Pose2D(
+        double dx = left * res;
+        double dy = top * res;
+        GridGeometry cut = new GridGeometry((int) height, (int) width, res, new Pose2D(
                 o.x() + (o.yaw() == 0.0 ? dx : cos * dx - sin * dy),
                 o.y() + (o.yaw() == 0.0 ? dy : sin * dx + cos * dy), o.yaw()));
         LogOddsGrid copy = new LogOddsGrid(cut, model, false);
-        for (int r = r0; r <= r1; r++) {
-            System.arraycopy(logOdds, r * cols + c0, copy.logOdds, (r - r0) * cut.cols(), cut.cols());
+        // the rows and columns of this grid inside the copy
+        int fromRow = (int) Math.max(0, top);
+        int toRow = (int) Math.min(rows - 1L, top + height - 1);
+        int fromCol = (int) Math.max(0, left);
+        int toCol = (int) Math.min(cols - 1L, left + width - 1);
+        for (int r = fromRow; r <= toRow; r++) {
+            System.arraycopy(logOdds, r * cols + fromCol, copy.logOdds, (int) ((r - top) * width + (fromCol - left)),
+                    toCol - fromCol + 1);
         }
         return copy;
     }

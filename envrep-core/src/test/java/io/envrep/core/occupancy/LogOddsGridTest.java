@@ -208,7 +208,8 @@ class LogOddsGridTest {
             rotated.insert(scan, 0, RayTracer.Traversal.BRESENHAM);
         }
         for (LogOddsGrid g : List.of(growing, rotated)) {
-            for (int margin : new int[] {0, 3, 100000}) {
+            // (150: beyond the growing grid's own unobserved margin and beyond the preset grid's edges)
+            for (int margin : new int[] {0, 3, 150}) {
                 LogOddsGrid t = g.trimmed(margin);
                 GridGeometry a = g.geometry();
                 GridGeometry b = t.geometry();
@@ -234,26 +235,34 @@ class LogOddsGridTest {
                     }
                 }
                 assertTrue(observed > 1000, "scans observed cells");
-                // the box of the observed cells plus the margin, clipped to the grid, at the same world position
-                int top = Math.max(0, r0 - margin);
-                int left = Math.max(0, c0 - margin);
-                assertEquals(Math.min(a.rows() - 1, r1 + margin) - top + 1, b.rows());
-                assertEquals(Math.min(a.cols() - 1, c1 + margin) - left + 1, b.cols());
-                for (int[] rc : new int[][] {{0, 0}, {b.rows() - 1, b.cols() - 1}, {b.rows() / 2, 0}}) {
+                // the box of the observed cells plus the margin on every side (beyond the grid's edges too: those
+                // cells are unknown), at the same world position
+                int top = r0 - margin;
+                int left = c0 - margin;
+                assertEquals(r1 - r0 + 1 + 2 * margin, b.rows());
+                assertEquals(c1 - c0 + 1 + 2 * margin, b.cols());
+                double res = a.resolution();
+                for (int[] rc : new int[][] {{0, 0}, {b.rows() - 1, b.cols() - 1}, {b.rows() / 2, 0},
+                    {margin, margin}}) {
                     io.envrep.core.grid.WorldPoint here = b.cellCenter(rc[0], rc[1]);
-                    io.envrep.core.grid.WorldPoint there = a.cellCenter(rc[0] + top, rc[1] + left);
+                    io.envrep.core.grid.WorldPoint there = a.gridToWorld((rc[1] + left + 0.5) * res,
+                            (rc[0] + top + 0.5) * res);
                     assertEquals(there.x(), here.x(), 1e-9);
                     assertEquals(there.y(), here.y(), 1e-9);
-                    assertEquals(Float.floatToIntBits(g.logOdds(rc[0] + top, rc[1] + left)),
-                            Float.floatToIntBits(t.logOdds(rc[0], rc[1])));
+                    boolean inside = a.contains(rc[0] + top, rc[1] + left);
+                    assertEquals(inside ? Float.floatToIntBits(g.logOdds(rc[0] + top, rc[1] + left))
+                            : Float.floatToIntBits(Float.NaN), Float.floatToIntBits(t.logOdds(rc[0], rc[1])));
                 }
             }
         }
         assertTrue(growing.trimmed(0).geometry().cellCount() < growing.geometry().cellCount() / 2,
                 "the growing grid's unobserved margin is cut");
         LogOddsGrid empty = LogOddsGrid.of(GridGeometry.of(5, 7, 0.1), SensorModel.OCTOMAP).trimmed(2);
-        assertEquals(1, empty.geometry().cellCount());
+        assertEquals(25, empty.geometry().cellCount(), "cell (0, 0) and the margin round it");
         assertThrows(IllegalArgumentException.class, () -> growing.trimmed(-1));
+        IllegalArgumentException huge = assertThrows(IllegalArgumentException.class,
+                () -> growing.trimmed(2_000_000_000));
+        assertTrue(huge.getMessage().startsWith("a margin of 2000000000 cells makes "), huge.getMessage());
     }
 
     @Test
