@@ -125,12 +125,15 @@ class RouteCommandTest {
                 "a map needs --radius");
         assertEquals(2, DemoCommandTest.run("roadmap", SANDBOX, "--radius", "0.2", "--out", "x.txt").code());
         for (String[] option : new String[][] {{"--radius", "-1"}, {"--min-angle", "0"}, {"--min-dead-end", "-1"}}) {
-            java.util.List<String> args = new java.util.ArrayList<>(java.util.List.of("roadmap", SANDBOX, "--radius",
-                    "0.2", "--out", dir.resolve("r.geojson").toString()));
+            java.util.List<String> args = new java.util.ArrayList<>(java.util.List.of("roadmap", SANDBOX, "--out",
+                    dir.resolve("r.geojson").toString()));
             args.addAll(java.util.List.of(option));
-            DemoCommandTest.Result r = DemoCommandTest.run(args.toArray(new String[0]));
-            assertEquals(2, r.code(), r.err());
-            assertTrue(r.err().startsWith("envrep: " + option[0] + ": "), r.err());
+            if (!option[0].equals("--radius")) {
+                args.addAll(java.util.List.of("--radius", "0.2"));
+            }
+            DemoCommandTest.Result refused = DemoCommandTest.run(args.toArray(new String[0]));
+            assertEquals(2, refused.code(), refused.err());
+            assertTrue(refused.err().startsWith("envrep: " + option[0] + ": "), refused.err());
         }
     }
 
