@@ -2,6 +2,7 @@ package io.envrep.cli;
 
 import java.io.PrintWriter;
 import java.io.UncheckedIOException;
+import java.util.List;
 import picocli.CommandLine;
 
 /**
@@ -80,11 +81,30 @@ public final class Main {
         try {
             code = cmd.execute(args);
         } catch (OutOfMemoryError e) {
-            err.println("envrep: out of memory; give the JVM more heap (-Xmx) or use a smaller input");
+            err.println("envrep: " + firstInput(cmd, args) + "out of memory; give the JVM more heap (-Xmx) or use a "
+                    + "smaller input");
             code = CliException.FAILED;
         }
         out.flush();
         err.flush();
         return code;
+    }
+
+    /**
+     * The command's first positional argument (its input) and ": ", for a message that cannot otherwise know it
+     * (an OutOfMemoryError escapes the command's own handling), or "" if there is none.
+     */
+    private static String firstInput(CommandLine cmd, String[] args) {
+        try {
+            CommandLine.ParseResult leaf = cmd.parseArgs(args);
+            while (leaf.hasSubcommand()) {
+                leaf = leaf.subcommand();
+            }
+            List<String> values = leaf.matchedPositionals().isEmpty() ? List.of()
+                    : leaf.matchedPositionals().get(0).stringValues();
+            return values.isEmpty() ? "" : values.get(0) + ": ";
+        } catch (RuntimeException | OutOfMemoryError e) {
+            return "";
+        }
     }
 }

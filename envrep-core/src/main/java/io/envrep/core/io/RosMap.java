@@ -527,13 +527,35 @@ public final class RosMap {
             ImageReader reader = readers.next();
             try {
                 reader.setInput(in);
-                limits.check(image + ": header", reader.getWidth(0), reader.getHeight(0));
+                long width = reader.getWidth(0);
+                long height = reader.getHeight(0);
+                limits.check(image + ": header", width, height);
+                requireDataForSize(image, reader, width, height);
                 return toGrey(reader.read(0));
             } catch (javax.imageio.IIOException e) {
                 throw new MapFormatException(image + ": cannot decode image: " + e.getMessage());
             } finally {
                 reader.dispose();
             }
+        }
+    }
+
+    /**
+     * Refuses a PNG whose header claims more pixels than its compressed data could hold, before the decoder
+     * allocates them: deflate expands a byte into at most 1032, and a PNG row holds a filter byte and its samples.
+     */
+    private static void requireDataForSize(Path image, ImageReader reader, long width, long height)
+            throws IOException {
+        if (!"png".equalsIgnoreCase(reader.getFormatName())) {
+            return;
+        }
+        javax.imageio.ImageTypeSpecifier type = reader.getRawImageType(0);
+        int bits = type == null ? 1 : Math.max(1, type.getColorModel().getPixelSize());
+        long raw = height * (1 + (width * bits + 7) / 8);
+        long size = Files.size(image);
+        if (size * 1032 < raw) {
+            throw new MapFormatException(image + ": header: " + width + " x " + height + " pixels need " + raw
+                    + " bytes of image data, more than the " + size + " bytes of the file can hold compressed");
         }
     }
 

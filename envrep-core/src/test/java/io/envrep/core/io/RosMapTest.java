@@ -375,6 +375,32 @@ class RosMapTest {
         assertTrue(e.getMessage().contains(message), e.getMessage());
     }
 
+    /**
+     * A PNG whose header claims 28000 x 28000 pixels over a few bytes of data is refused before the decoder
+     * allocates 784 MB; the same header over data that could hold it would pass this check.
+     */
+    @Test
+    void read_pngClaimingMorePixelsThanItsDataHold_isRefusedBeforeDecoding() throws IOException {
+        BufferedImage one = new BufferedImage(1, 1, BufferedImage.TYPE_BYTE_GRAY);
+        java.io.ByteArrayOutputStream bytes = new java.io.ByteArrayOutputStream();
+        ImageIO.write(one, "png", bytes);
+        byte[] png = bytes.toByteArray();
+        // IHDR: length at 8, type at 12, width and height at 16 and 20, CRC of type and data at 29
+        java.nio.ByteBuffer b = java.nio.ByteBuffer.wrap(png);
+        b.putInt(16, 28000);
+        b.putInt(20, 28000);
+        java.util.zip.CRC32 crc = new java.util.zip.CRC32();
+        crc.update(png, 12, 17);
+        b.putInt(29, (int) crc.getValue());
+        Files.write(dir.resolve("claim.png"), png);
+        Files.writeString(dir.resolve("claim.yaml"), "image: claim.png\nresolution: 1\norigin: [0, 0, 0]\nnegate: 0\n"
+                + "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+        MapFormatException e = assertThrows(MapFormatException.class, () -> RosMap.read(dir.resolve("claim.yaml"),
+                new RosMap.ReadOptions(RosMap.ThresholdRule.NAV2, new ReadLimits(1_000_000_000))));
+        assertEquals(dir.resolve("claim.png") + ": header: 28000 x 28000 pixels need 784028000 bytes of image data, "
+                + "more than the " + png.length + " bytes of the file can hold compressed", e.getMessage());
+    }
+
     @Test
     void read_yamlNotUtf8_isRefusedInOneLine() throws IOException {
         writePgm(dir.resolve("m.pgm"), new byte[] {0}, 1, 1);
