@@ -47,7 +47,9 @@ public record ReadLimits(long maxCells) {
                     + " is not positive; expected at least 1 x 1");
         }
         if (width > maxCells || height > maxCells || width * height > maxCells) {
-            throw new MapFormatException(source + ": size " + width + " x " + height + " = " + (width * height)
+            // (the product exactly, as it may not fit a long)
+            throw new MapFormatException(source + ": size " + width + " x " + height + " = "
+                    + java.math.BigInteger.valueOf(width).multiply(java.math.BigInteger.valueOf(height))
                     + " cells exceeds the limit of " + maxCells + " cells");
         }
     }

@@ -327,6 +327,8 @@ class RosMapTest {
             Arguments.of("P5 -4 4 255\n", "byte 3: expected width as a non-negative decimal number, got a negative number"),
             Arguments.of("P5 0 4 255\n", "byte 3: header: size 0 x 4 is not positive"),
             Arguments.of("P5 99999 99999 255\n", "byte 3: header: size 99999 x 99999 = 9999800001 cells exceeds the limit of 1000000 cells"),
+            // a product beyond a long is written exactly, not wrapped round
+            Arguments.of("P5 4000000000 4000000000 255\n", "size 4000000000 x 4000000000 = 16000000000000000000 cells"),
             Arguments.of("P5 4", "truncated header; expected height"),
             Arguments.of("P7 4 4 255\n", "byte 0: not a PGM file; expected the magic number P5 or P2"),
             Arguments.of("P2 2 1 10\n3 11\n", "byte 12: sample 11 exceeds maxval 10"),
