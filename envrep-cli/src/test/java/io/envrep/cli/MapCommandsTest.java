@@ -281,6 +281,8 @@ class MapCommandsTest {
         "--robot-radius 0.2 --footprint-padding NaN|--footprint-padding: footprint padding must be finite",
         "--robot-radius 0.5 --footprint-padding -1|--footprint-padding: footprint padding -1.0 m would shrink",
         "--footprint 1,1;1,1;1,1|--footprint: footprint has no area",
+        "--footprint 1,0;-1,0;0,1;0,-1|--footprint: footprint has no area (its 4 vertices lie on one line, or its edges cross",
+        "--footprint 1e308,0;0,1e308;-1e308,-1e308|--footprint: footprint coordinates are too large",
         "--robot-radius -1|--robot-radius: robot radius must be finite and > 0 m"})
     void costmap_badOptions_nameTheOption(String options, String message) {
         List<String> args = new java.util.ArrayList<>(List.of("costmap", TEN.toString(), "--out",

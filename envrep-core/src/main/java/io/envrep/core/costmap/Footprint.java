@@ -20,7 +20,8 @@ public record Footprint(List<WorldPoint> vertices) {
      *
      * @param vertices the component of the same name
      * @throws IllegalArgumentException if there are fewer than 3 vertices, a coordinate is not finite, or the
-     *                                  polygon has no area (all vertices on one line)
+     *                                  polygon has no signed area (all vertices on one line, or crossing edges
+     *                                  whose parts cancel) or one too large to compute
      */
     public Footprint {
         vertices = List.copyOf(Objects.requireNonNull(vertices, "vertices"));
@@ -37,9 +38,14 @@ public record Footprint(List<WorldPoint> vertices) {
             }
             twiceArea += a.x() * b.y() - b.x() * a.y();
         }
+        if (!Double.isFinite(twiceArea)) {
+            throw new IllegalArgumentException("footprint coordinates are too large for its area to be computed (got "
+                    + twiceArea + "); expected metres round the robot's origin");
+        }
         if (twiceArea == 0) {
             throw new IllegalArgumentException("footprint has no area (its " + vertices.size()
-                    + " vertices lie on one line); expected a polygon round the robot's origin");
+                    + " vertices lie on one line, or its edges cross so that its parts cancel); expected a polygon "
+                    + "round the robot's origin");
         }
     }
 
