@@ -63,6 +63,10 @@ public final class Npy {
     private static final Pattern DESCR = Pattern.compile("'descr'\\s*:\\s*'([^']*)'");
     private static final Pattern FORTRAN = Pattern.compile("'fortran_order'\\s*:\\s*(True|False)");
     private static final Pattern SHAPE = Pattern.compile("'shape'\\s*:\\s*\\(([^)]*)\\)");
+    /** How NumPy writes each header key, for messages. */
+    private static final java.util.Map<String, String> FORMS = java.util.Map.of("'descr'",
+            "'descr': '<f8', a simple dtype in single quotes", "'fortran_order'", "'fortran_order': False or True",
+            "'shape'", "'shape': (rows, cols)");
 
     private Npy() {
     }
@@ -274,7 +278,14 @@ public final class Npy {
     private static String group(Pattern p, String header, String source, String key) {
         Matcher m = p.matcher(header);
         if (!m.find()) {
-            throw new MapFormatException(source + ": header: missing " + key + " in " + header.trim());
+            String shown = header.trim().length() <= 120 ? header.trim() : header.trim().substring(0, 117) + "...";
+            String bare = key.substring(1, key.length() - 1);
+            if (header.contains(bare)) {
+                // there, but not as NumPy writes it
+                throw new MapFormatException(source + ": header: " + key + " is not in NumPy's form ("
+                        + FORMS.get(key) + ") in " + shown);
+            }
+            throw new MapFormatException(source + ": header: missing " + key + " in " + shown);
         }
         return m.group(1);
     }

@@ -69,6 +69,15 @@ class NpyTest {
         byte[] threeD = npyHeader("{'descr': '|u1', 'fortran_order': False, 'shape': (2, 3, 4), }");
         assertTrue(assertThrows(MapFormatException.class, () -> Npy.read(threeD, "x.npy", ReadLimits.defaults()))
                 .getMessage().contains("not a 2-D shape"));
+        byte[] maybe = npyHeader("{'descr': '|u1', 'fortran_order': 'maybe', 'shape': (2, 3), }");
+        String m = assertThrows(MapFormatException.class, () -> Npy.read(maybe, "x.npy", ReadLimits.defaults()))
+                .getMessage();
+        assertTrue(m.startsWith("x.npy: header: 'fortran_order' is not in NumPy's form ('fortran_order': False or "
+                + "True) in {"), m);
+        byte[] quoted = npyHeader("{\"descr\": \"|u1\", 'fortran_order': False, 'shape': (2, 3), }");
+        m = assertThrows(MapFormatException.class, () -> Npy.read(quoted, "x.npy", ReadLimits.defaults()))
+                .getMessage();
+        assertTrue(m.startsWith("x.npy: header: 'descr' is not in NumPy's form"), m);
         byte[] truncated = npyHeader("{'descr': '|u1', 'fortran_order': False, 'shape': (20, 30), }");
         assertTrue(assertThrows(MapFormatException.class, () -> Npy.read(truncated, "x.npy", ReadLimits.defaults()))
                 .getMessage().contains("truncated data: 20 x 30 |u1 needs 600 bytes"));
