@@ -38,13 +38,27 @@ final class AtomicOutputs {
      */
     AtomicOutputs add(Path target, Content content) {
         for (Path other : outputs.keySet()) {
-            if (other.toAbsolutePath().normalize().equals(target.toAbsolutePath().normalize())) {
+            if (identity(other).equals(identity(target))) {
                 throw new CliException(CliException.USAGE, target + ": named for two outputs; expected a file of its "
                         + "own for each");
             }
         }
         outputs.put(target, content);
         return this;
+    }
+
+    /**
+     * Where a path points, for telling two outputs apart: its folder's real path (links followed) if the folder
+     * exists, else the normalised absolute one, and its file name.
+     */
+    private static Path identity(Path target) {
+        Path absolute = target.toAbsolutePath();
+        Path parent = absolute.getParent();
+        try {
+            return parent == null ? absolute : parent.toRealPath().resolve(absolute.getFileName());
+        } catch (IOException e) {
+            return absolute.normalize();
+        }
     }
 
     /** What went wrong, in words, without the exception's class or the temporary file's name. */

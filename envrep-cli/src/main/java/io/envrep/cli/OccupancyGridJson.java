@@ -25,7 +25,9 @@ import java.util.Arrays;
  */
 final class OccupancyGridJson {
 
-    private static final JsonFactory FACTORY = new JsonFactory();
+    /** A key twice in one object is refused (a second 'info' or 'data' would replace or extend the first). */
+    private static final JsonFactory FACTORY = JsonFactory.builder().enable(
+            com.fasterxml.jackson.core.StreamReadFeature.STRICT_DUPLICATE_DETECTION).build();
 
     private OccupancyGridJson() {
     }
@@ -150,9 +152,7 @@ final class OccupancyGridJson {
             throw new MapFormatException(source + ": missing info.width or info.height; expected a "
                     + "nav_msgs/OccupancyGrid message");
         }
-        if (!sized) {
-            limits.check(source + ": info", width, height);
-        }
+        limits.check(source + ": info", width, height);
         if (count != width * height) {
             throw new MapFormatException(source + ": 'data' has " + count + " values; expected width x height = "
                     + width * height);

@@ -80,16 +80,20 @@ final class RoadmapCommand implements Callable<Integer> {
         if (picture != null && !MapFiles.extension(picture).equals("png")) {
             throw new ParameterException(spec.commandLine(), "--picture: expected a .png file, got '" + picture + "'");
         }
-        VoronoiRoadmap.Options options;
-        try {
-            options = new VoronoiRoadmap.Options(radius, minAngle, minDeadEnd == null ? 2 * radius : minDeadEnd);
-        } catch (IllegalArgumentException e) {
-            // name the option the library's message is about
-            String m = e.getMessage();
-            String option = m.startsWith("radius") ? "--radius" : m.startsWith("minimum separation") ? "--min-angle"
-                    : "--min-dead-end";
-            throw new ParameterException(spec.commandLine(), option + ": " + m);
+        if (!(radius >= 0) || !Double.isFinite(radius) || minDeadEnd == null && !Double.isFinite(2 * radius)) {
+            throw new ParameterException(spec.commandLine(), "--radius: must be finite and >= 0 m (and twice it, the "
+                    + "default --min-dead-end, finite), got " + radius);
         }
+        if (!(minAngle > 0 && minAngle <= 180)) {
+            throw new ParameterException(spec.commandLine(), "--min-angle: must be in (0, 180] degrees, got "
+                    + minAngle);
+        }
+        if (minDeadEnd != null && (!(minDeadEnd >= 0) || !Double.isFinite(minDeadEnd))) {
+            throw new ParameterException(spec.commandLine(), "--min-dead-end: must be finite and >= 0 m, got "
+                    + minDeadEnd);
+        }
+        VoronoiRoadmap.Options options = new VoronoiRoadmap.Options(radius, minAngle, minDeadEnd == null ? 2 * radius
+                : minDeadEnd);
         MapFiles.Loaded loaded = MapFiles.read(map, input);
         long t0 = System.nanoTime();
         VoronoiRoadmap roadmap = VoronoiRoadmap.build(loaded.grid(), options);

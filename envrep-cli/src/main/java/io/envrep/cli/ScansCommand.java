@@ -123,9 +123,12 @@ final class ScansCommand implements Callable<Integer> {
             throw new CliException(CliException.DATA, log + ": corrupt or truncated compressed log: " + e.getMessage());
         } catch (IOException e) {
             throw new CliException(CliException.FAILED, log + ": cannot read: " + e.getMessage(), e);
-        }
-        if (progress) {
-            err.println();
+        } finally {
+            if (progress) {
+                // end the progress line, also before an error's line
+                err.println();
+                err.flush();
+            }
         }
         if (scans == 0) {
             throw new CliException(CliException.DATA, log + ": no FLASER lines; expected a CARMEN laser log");

@@ -267,6 +267,12 @@ class MapCommandsTest {
         DemoCommandTest.Result after = run("info", sorted.toString());
         assertEquals(3, after.code());
         assertTrue(after.err().contains("text after the message"), after.err());
+        // a key twice (a second info after the data would skip its checks; a second data would run on)
+        Files.writeString(sorted, "{\"info\": {\"resolution\": 1, \"width\": 1, \"height\": 1}, \"data\": [0], "
+                + "\"info\": {\"width\": 4294967297, \"height\": -4294967295}}");
+        DemoCommandTest.Result twice = run("info", sorted.toString());
+        assertEquals(3, twice.code(), twice.err());
+        assertTrue(twice.err().contains("Duplicate field 'info'"), twice.err());
         Files.writeString(sorted, "{\"info\": {\"resolution\": 1, \"width\": -2, \"height\": 1}, \"data\": [0]}");
         DemoCommandTest.Result negative = run("info", sorted.toString());
         assertEquals(3, negative.code());

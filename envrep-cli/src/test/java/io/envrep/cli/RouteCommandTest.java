@@ -124,7 +124,9 @@ class RouteCommandTest {
         assertEquals(2, DemoCommandTest.run("route", SANDBOX, "--from", "0,0", "--to", "1,1").code(),
                 "a map needs --radius");
         assertEquals(2, DemoCommandTest.run("roadmap", SANDBOX, "--radius", "0.2", "--out", "x.txt").code());
-        for (String[] option : new String[][] {{"--radius", "-1"}, {"--min-angle", "0"}, {"--min-dead-end", "-1"}}) {
+        // (1e308: twice it, the default --min-dead-end, is not finite, which is the radius's fault)
+        for (String[] option : new String[][] {{"--radius", "-1"}, {"--radius", "1e308"}, {"--min-angle", "0"},
+            {"--min-dead-end", "-1"}}) {
             java.util.List<String> args = new java.util.ArrayList<>(java.util.List.of("roadmap", SANDBOX, "--out",
                     dir.resolve("r.geojson").toString()));
             args.addAll(java.util.List.of(option));

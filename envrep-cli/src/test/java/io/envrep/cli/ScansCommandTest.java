@@ -105,6 +105,16 @@ class ScansCommandTest {
         assertEquals(2, same.code(), same.err());
         assertTrue(same.err().contains("named for two outputs"), same.err());
         assertTrue(Files.notExists(dir.resolve("same.png")));
+        // the same file through a link to its folder is the same file; a different one reached through ".." is not
+        Files.createDirectories(dir.resolve("deep/sub"));
+        Path link = Files.createSymbolicLink(dir.resolve("link"), dir.resolve("deep/sub"));
+        DemoCommandTest.Result linked = DemoCommandTest.run("scans", log.toString(), "--resolution", "0.05", "--out",
+                dir.resolve("deep/sub/m.png").toString(), "--picture", link.resolve("m.png").toString());
+        assertEquals(2, linked.code(), linked.err());
+        DemoCommandTest.Result apart = DemoCommandTest.run("scans", log.toString(), "--resolution", "0.05", "--out",
+                link.resolve("../m.png").toString(), "--picture", dir.resolve("m.png").toString());
+        assertEquals(0, apart.code(), apart.err());
+        assertTrue(Files.exists(dir.resolve("deep/m.png")) && Files.exists(dir.resolve("m.png")));
         DemoCommandTest.Result bad = DemoCommandTest.run("scans", log.toString(), "--resolution", "0.05", "--out",
                 dir.resolve("bad.npy").toString(), "--margin", "-1");
         assertEquals(2, bad.code(), bad.err());

@@ -65,7 +65,7 @@ public final class Npy {
     private static final Pattern SHAPE = Pattern.compile("'shape'\\s*:\\s*\\(([^)]*)\\)");
     /** How NumPy writes each header key, for messages. */
     private static final java.util.Map<String, String> FORMS = java.util.Map.of("'descr'",
-            "'descr': '<f8', a simple dtype in single quotes", "'fortran_order'", "'fortran_order': False or True",
+            "'descr': '<f8', a simple dtype in single quotes; structured dtypes are not read", "'fortran_order'", "'fortran_order': False or True",
             "'shape'", "'shape': (rows, cols)");
 
     private Npy() {
