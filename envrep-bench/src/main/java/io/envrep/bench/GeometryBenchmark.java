@@ -31,8 +31,9 @@ import org.openjdk.jmh.annotations.Warmup;
 /**
  * Geometry benchmarks: rasterising 10 star polygons of 1000 vertices each into a 1000 x 1000 grid (scanline against
  * the seed's per-cell point-in-polygon, here on a 250 x 250 grid over the same area because it is O(cells x
- * vertices); the ANY and ALL rules), vectorising that raster back into polygons, and nearest-segment queries on 10 000 segments (STRtree against brute force). The polygons are
- * {@link GeometryInputs#stars}; the peers script rasterises the same polygons with OpenCV's {@code fillPoly}.
+ * vertices); the ANY and ALL rules), vectorising that raster back into polygons, and nearest-segment queries on
+ * 10 000 segments (STRtree against brute force). The polygons are {@link GeometryInputs#stars}; the peers script
+ * rasterises the same polygons with OpenCV's {@code fillPoly}.
  */
 @State(Scope.Benchmark)
 @BenchmarkMode(Mode.AverageTime)

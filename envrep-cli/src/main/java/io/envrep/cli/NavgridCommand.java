@@ -27,10 +27,10 @@ import picocli.CommandLine.Spec;
 /** {@code envrep navgrid MAP|GEOMETRY --radius R --out navgrid.json}: PathPlanner's navigation grid. */
 @Command(name = "navgrid", mixinStandardHelpOptions = true,
         description = "Writes PathPlanner's navgrid.json (field_size, nodeSizeMeters, grid: true = obstacle) from a map "
-                + "or from obstacle polygons and lines (.wkt, .geojson), with the robot radius applied: a node is free only "
-                + "if every map cell it overlaps is free for the robot's centre, or, for obstacle geometry, if every "
-                + "point of it is at least the radius from the obstacles (measured exactly). The map's world frame "
-                + "is the field frame.")
+                + "or from obstacle polygons and lines (.wkt, .geojson), with the robot radius applied: a node is free "
+                + "only if every map cell it overlaps is free for the robot's centre, or, for obstacle geometry, if "
+                + "every point of it is at least the radius from the obstacles (measured exactly). The map's world "
+                + "frame is the field frame.")
 final class NavgridCommand implements Callable<Integer> {
 
     @Spec
@@ -90,7 +90,8 @@ final class NavgridCommand implements Callable<Integer> {
             }
             GeometricMap obstacles = g.isEmpty() ? null : MapFiles.onMap(input, () -> GeometricMap.of(g));
             if (g.isEmpty()) {
-                // legitimate (an all-free map vectorises to it), but a navigation grid without obstacles is worth a word
+                // legitimate (an all-free map vectorises to it), but a navigation grid without obstacles deserves a
+                // word
                 PrintWriter err = spec.commandLine().getErr();
                 err.println("envrep: warning: " + input + ": no obstacles; every node inside the field is free");
                 err.flush();

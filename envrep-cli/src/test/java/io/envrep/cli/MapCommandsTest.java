@@ -256,7 +256,8 @@ class MapCommandsTest {
         String modules = System.getProperty("jdk.module.path");
         if (modules != null) {
             Process small = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
-                    "-Xmx128m", "-p", modules, "-m", "io.envrep.cli/io.envrep.cli.Main", "info", sorted.toString(), "--max-cells", "800000000")
+                    "-Xmx128m", "-p", modules, "-m", "io.envrep.cli/io.envrep.cli.Main", "info", sorted.toString(),
+                    "--max-cells", "800000000")
                     .redirectErrorStream(true).start();
             String output = new String(small.getInputStream().readAllBytes(), java.nio.charset.StandardCharsets.UTF_8);
             assertEquals(3, small.waitFor(), output);

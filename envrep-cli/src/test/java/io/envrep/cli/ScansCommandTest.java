@@ -138,7 +138,8 @@ class ScansCommandTest {
         assertEquals(2, DemoCommandTest.run("scans", log.toString(), "--resolution", "-1", "--out",
                 dir.resolve("m.yaml").toString()).code());
         // a pose the grid cannot take is named by its file and line
-        Files.writeString(log, "# far away\n" + roomScan(2, 2, 0).replace(" 2.0 2.0 0.0 2.0 2.0 0.0 ", " 1e18 2.0 0.0 2.0 2.0 0.0 "));
+        Files.writeString(log, "# far away\n" + roomScan(2, 2, 0).replace(" 2.0 2.0 0.0 2.0 2.0 0.0 ",
+                " 1e18 2.0 0.0 2.0 2.0 0.0 "));
         DemoCommandTest.Result far = DemoCommandTest.run("scans", log.toString(), "--resolution", "0.05", "--out",
                 dir.resolve("m.yaml").toString());
         assertEquals(3, far.code(), far.err());

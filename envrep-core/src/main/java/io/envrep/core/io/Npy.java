@@ -64,8 +64,9 @@ public final class Npy {
     private static final Pattern FORTRAN = Pattern.compile("'fortran_order'\\s*:\\s*(True|False)");
     private static final Pattern SHAPE = Pattern.compile("'shape'\\s*:\\s*\\(([^)]*)\\)");
     /** How NumPy writes each header key, for messages. */
-    private static final java.util.Map<String, String> FORMS = java.util.Map.of("'descr'",
-            "'descr': '<f8', a simple dtype in single quotes; structured dtypes are not read", "'fortran_order'", "'fortran_order': False or True",
+    private static final java.util.Map<String, String> FORMS = java.util.Map.of(
+            "'descr'", "'descr': '<f8', a simple dtype in single quotes; structured dtypes are not read",
+            "'fortran_order'", "'fortran_order': False or True",
             "'shape'", "'shape': (rows, cols)");
 
     private Npy() {
