@@ -1,6 +1,7 @@
 package io.envrep.geometry.cspace;
 
 import io.envrep.geometry.internal.ConvexMinkowskiSum;
+import io.envrep.geometry.internal.Unions;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
@@ -11,7 +12,6 @@ import org.locationtech.jts.geom.GeometryFactory;
 import org.locationtech.jts.geom.LineString;
 import org.locationtech.jts.geom.Polygon;
 import org.locationtech.jts.geom.Polygonal;
-import org.locationtech.jts.operation.union.UnaryUnionOp;
 import org.locationtech.jts.triangulate.polygon.PolygonTriangulator;
 
 /**
@@ -130,7 +130,7 @@ public final class ConfigurationSpace {
                 }
             }
         }
-        return parts.isEmpty() ? f.createPolygon() : UnaryUnionOp.union(parts);
+        return parts.isEmpty() ? f.createPolygon() : Unions.union(parts, "obstacles and footprint pieces");
     }
 
     /** The exact sum of two convex vertex cycles (ConvexMinkowskiSum): a polygon, or a segment or point if flat. */

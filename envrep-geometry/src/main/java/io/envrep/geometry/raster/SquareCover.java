@@ -13,7 +13,6 @@ import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.Location;
 import org.locationtech.jts.geom.Polygon;
 import org.locationtech.jts.index.strtree.STRtree;
-import org.locationtech.jts.operation.union.UnaryUnionOp;
 
 /**
  * Whether closed convex quadrilaterals (a grid's cell squares) lie in the union U of valid polygons, mostly without
@@ -136,7 +135,7 @@ final class SquareCover {
                     parts.add(polygons.get(p));
                 }
             }
-            Geometry u = UnaryUnionOp.union(parts);
+            Geometry u = io.envrep.geometry.internal.Unions.union(parts, "polygons");
             List<Polygon> pieces = new ArrayList<>();
             for (int p = 0; p < u.getNumGeometries(); p++) {
                 pieces.add((Polygon) u.getGeometryN(p));

@@ -46,8 +46,8 @@ public final class GeometricMap {
      *
      * @param obstacles polygons, multipolygons, line strings or a collection of them
      * @return the map
-     * @throws IllegalArgumentException if there is no segment at all, a coordinate is not finite, or a part is
-     *                                  a point
+     * @throws IllegalArgumentException if there is no segment at all, a coordinate is not finite, a part is
+     *                                  a point, or the polygons are too invalid for JTS to unite them
      */
     public static GeometricMap of(Geometry obstacles) {
         Objects.requireNonNull(obstacles, "obstacles");
@@ -58,7 +58,7 @@ public final class GeometricMap {
         List<Geometry> polygons = new ArrayList<>();
         if (!areas.isEmpty()) {
             // overlapping or touching polygons: their union's boundary is the obstacle boundary
-            Geometry union = org.locationtech.jts.operation.union.UnaryUnionOp.union(areas);
+            Geometry union = io.envrep.geometry.internal.Unions.union(areas, "obstacles");
             polygons.add(union);
             Geometry boundary = union.getBoundary();
             for (int k = 0; k < boundary.getNumGeometries(); k++) {

@@ -373,6 +373,15 @@ class SegmentDistancesTest {
         assertEquals(1.0, map.signedDistance(new Coordinate(7, 2)), 1e-12);
     }
 
+    /** Invalid polygons that JTS cannot unite are refused as an IllegalArgumentException, not JTS's exception. */
+    @Test
+    void geometricMap_invalidPolygons_areRefusedAsIllegalArgument() throws Exception {
+        Geometry bowTies = new org.locationtech.jts.io.WKTReader().read("MULTIPOLYGON (((0 0, 2 2, 2 0, 0 2, 0 0)), "
+                + "((1 0, 3 2, 3 0, 1 2, 1 0)))");
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> GeometricMap.of(bowTies));
+        assertTrue(e.getMessage().startsWith("obstacles are not valid polygons (JTS: "), e.getMessage());
+    }
+
     @Test
     void geometricMap_withoutSegments_isRefused() {
         assertThrows(IllegalArgumentException.class, () -> GeometricMap.of(F.createPolygon()));
