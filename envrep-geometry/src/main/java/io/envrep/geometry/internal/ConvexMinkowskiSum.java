@@ -199,12 +199,12 @@ public final class ConvexMinkowskiSum {
             return new Coordinate[] {lo.copy(), hi.copy()};
         }
         boolean forwardIsCcw = (side == Orientation.CLOCKWISE) != pastHighest;
-        int step = forwardIsCcw ? 1 : n - 1;
         Coordinate[] stack = new Coordinate[n];
         int top = 0;
         stack[top++] = lo;
         for (int s = 1; s <= n; s++) {
-            Coordinate v = s == n ? lo : cycle[(lowest + s * step) % n];
+            // (backwards by floorMod: s times n - 1 overflowed an int from about 46 000 vertices)
+            Coordinate v = s == n ? lo : cycle[forwardIsCcw ? (lowest + s) % n : Math.floorMod(lowest - s, n)];
             // closing on the lowest vertex keeps it and one more, so that a 2-stack is not emptied by (lo, x, lo)
             while (top >= (s == n ? 3 : 2)
                     && Orientation.index(stack[top - 2], stack[top - 1], v) != Orientation.COUNTERCLOCKWISE) {

@@ -128,11 +128,14 @@ public final class GeometricMap {
      */
     public LineSegment nearestSegment(Coordinate p) {
         Objects.requireNonNull(p, "p");
+        if (!Double.isFinite(p.x) || !Double.isFinite(p.y)) {
+            throw new IllegalArgumentException("point coordinates must be finite, got (" + p.x + ", " + p.y + ")");
+        }
         LineSegment probe = new LineSegment(p, p);
         // the probe is a zero-length segment at p: segment-to-segment distance is symmetric, so it does not matter
         // which of the two boundables is the probe
-        Object nearest = index.nearestNeighbour(new Envelope(p), probe,
-                (a, b) -> ((LineSegment) a.getItem()).distance((LineSegment) b.getItem()));
+        Object nearest = nearest(new Envelope(p), probe,
+                (a, b) -> ((LineSegment) a.getItem()).distance((LineSegment) b.getItem()), "(" + p.x + ", " + p.y + ")");
         return new LineSegment((LineSegment) nearest);
     }
 
@@ -174,9 +177,28 @@ public final class GeometricMap {
         LineSegment[] sides = {new LineSegment(c[0], c[1]), new LineSegment(c[1], c[2]),
             new LineSegment(c[2], c[3]), new LineSegment(c[3], c[0])};
         RectangleLineIntersector meets = new RectangleLineIntersector(box);
-        Object nearest = index.nearestNeighbour(box, sides, (a, b) -> boxDistance(meets, sides,
-                (LineSegment) (a.getItem() instanceof LineSegment ? a.getItem() : b.getItem())));
+        Object nearest = nearest(box, sides, (a, b) -> boxDistance(meets, sides,
+                (LineSegment) (a.getItem() instanceof LineSegment ? a.getItem() : b.getItem())), box.toString());
         return boxDistance(meets, sides, (LineSegment) nearest);
+    }
+
+    /**
+     * The index's nearest item to a query, refusing a query from which every distance overflows to infinity (JTS's
+     * search then fails on a null pair, a NullPointerException from inside it).
+     */
+    private Object nearest(Envelope env, Object item, org.locationtech.jts.index.strtree.ItemDistance distance,
+            String what) {
+        Object found;
+        try {
+            found = index.nearestNeighbour(env, item, distance);
+        } catch (NullPointerException e) {
+            found = null;
+        }
+        if (found == null) {
+            throw new IllegalArgumentException("no finite distance from " + what + " to the obstacles; expected "
+                    + "coordinates whose differences fit a double");
+        }
+        return found;
     }
 
     /**

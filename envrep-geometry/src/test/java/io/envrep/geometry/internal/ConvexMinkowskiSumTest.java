@@ -148,6 +148,29 @@ class ConvexMinkowskiSumTest {
     }
 
     /**
+     * A clockwise polygon of 70 000 vertices (a fine circle): the backward walk's index once overflowed an int from
+     * about 46 000 vertices. Its sum with a point is the circle, counterclockwise, every vertex kept.
+     */
+    @Test
+    void sum_largeClockwisePolygon_walksBackwardsWithoutOverflow() {
+        int n = 70_000;
+        Coordinate[] circle = new Coordinate[n];
+        for (int i = 0; i < n; i++) {
+            double a = -2 * Math.PI * i / n;
+            circle[i] = new Coordinate(1000 * Math.cos(a), 1000 * Math.sin(a));
+        }
+        Coordinate[] sum = ConvexMinkowskiSum.sum(circle, new Coordinate[] {new Coordinate(0, 0)});
+        assertTrue(sum.length > n / 2, "vertices kept: " + sum.length);
+        double twiceArea = 0;
+        for (int i = 0; i < sum.length; i++) {
+            Coordinate p = sum[i];
+            Coordinate q = sum[(i + 1) % sum.length];
+            twiceArea += p.x * q.y - q.x * p.y;
+        }
+        assertEquals(2 * Math.PI * 1000 * 1000, twiceArea, 1.0, "counterclockwise, the circle's area");
+    }
+
+    /**
      * The linear convexity test agrees with the hull criterion (area of the convex hull equals the polygon's) on
      * random stars (mostly non-convex) and random convex polygons, in either orientation, rotated in floating point,
      * with collinear and repeated vertices.

@@ -380,6 +380,11 @@ class SegmentDistancesTest {
                 + "((1 0, 3 2, 3 0, 1 2, 1 0)))");
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> GeometricMap.of(bowTies));
         assertTrue(e.getMessage().startsWith("obstacles are not valid polygons (JTS: "), e.getMessage());
+        // points at infinity, and distances that overflow, are refused too (JTS's search found nothing: an NPE)
+        GeometricMap far = GeometricMap.of(F.createLineString(new Coordinate[] {new Coordinate(-1e308, 0),
+            new Coordinate(1e308, 1e308)}));
+        assertThrows(IllegalArgumentException.class, () -> far.distance(new Coordinate(Double.POSITIVE_INFINITY, 0)));
+        assertThrows(IllegalArgumentException.class, () -> far.distance(new Coordinate(-1e308, 1e308)));
     }
 
     @Test
