@@ -215,6 +215,11 @@ class RouteCommandTest {
         assertEquals("[[false,false,false,false,false],[false,false,false,false,false],[false,false,false,false,"
                 + "false],[false,false,false,false,false],[false,false,false,false,false]]",
                 new ObjectMapper().readTree(Files.readString(out3)).get("grid").toString());
+        // a field so large that its node counts overflow a long's product is refused, not a negative array size
+        IllegalArgumentException tooLarge = org.junit.jupiter.api.Assertions.assertThrows(
+                IllegalArgumentException.class, () -> io.envrep.graph.io.PathPlannerNavGrid.of(1e300, 1e300, 0.2,
+                        (row, col) -> false));
+        assertTrue(tooLarge.getMessage().contains("is too large"), tooLarge.getMessage());
         // a file name near the usual 255-byte limit: the temporary file's name must still fit
         Path longName = dir.resolve("n".repeat(240) + ".json");
         DemoCommandTest.Result named = DemoCommandTest.run("navgrid", wkt.toString(), "--radius", "0.3", "--field",

@@ -60,10 +60,15 @@ public final class CarmenLog {
             int b0 = raw.read();
             int b1 = raw.read();
             raw.reset();
-            InputStream in = b0 == 0x1f && b1 == 0x8b ? new GZIPInputStream(raw, 1 << 16) : raw;
-            try (BufferedReader reader = new BufferedReader(new InputStreamReader(in, StandardCharsets.US_ASCII),
-                    1 << 16)) {
-                return read(reader, log.toString(), rangeMax, consumer);
+            try {
+                InputStream in = b0 == 0x1f && b1 == 0x8b ? new GZIPInputStream(raw, 1 << 16) : raw;
+                try (BufferedReader reader = new BufferedReader(new InputStreamReader(in, StandardCharsets.US_ASCII),
+                        1 << 16)) {
+                    return read(reader, log.toString(), rangeMax, consumer);
+                }
+            } catch (java.util.zip.ZipException | java.io.EOFException e) {
+                throw new MapFormatException(log + ": corrupt or truncated compressed log: " + (e.getMessage() == null
+                        ? "it ends early" : e.getMessage()));
             }
         }
     }

@@ -532,8 +532,16 @@ public final class RosMap {
                 limits.check(image + ": header", width, height);
                 requireDataForSize(image, reader, width, height);
                 return toGrey(reader.read(0));
-            } catch (javax.imageio.IIOException e) {
-                throw new MapFormatException(image + ": cannot decode image: " + e.getMessage());
+            } catch (javax.imageio.IIOException | java.io.EOFException e) {
+                throw new MapFormatException(image + ": cannot decode image: " + (e.getMessage() == null
+                        ? "it ends early" : e.getMessage()));
+            } catch (MapFormatException e) {
+                throw e;
+            } catch (RuntimeException e) {
+                // the JDK's decoders throw index, negative-size and null-pointer exceptions on malformed files
+                throw new MapFormatException(image + ": cannot decode image: malformed " + reader.getFormatName()
+                        + " data (" + e.getClass().getSimpleName() + (e.getMessage() == null ? "" : ": "
+                        + e.getMessage()) + ")");
             } finally {
                 reader.dispose();
             }
@@ -541,18 +549,24 @@ public final class RosMap {
     }
 
     /**
-     * Refuses a PNG whose header claims more pixels than its compressed data could hold, before the decoder
-     * allocates them: deflate expands a byte into at most 1032, and a PNG row holds a filter byte and its samples.
+     * Refuses an image whose header claims more pixels than its data could hold, before the decoder allocates them:
+     * for PNG, deflate expands a byte into at most 1032, and a row holds a filter byte and its samples; for the other
+     * formats ImageIO reads (GIF, BMP, JPEG, WBMP), no byte of the file stands for more than 4096 pixels (LZW codes
+     * of at most 12 bits name strings of at most 4096 pixels; BMP's run lengths and JPEG's blocks stay far below).
      */
     private static void requireDataForSize(Path image, ImageReader reader, long width, long height)
             throws IOException {
+        long size = Files.size(image);
         if (!"png".equalsIgnoreCase(reader.getFormatName())) {
+            if (size * 4096 < width * height) {
+                throw new MapFormatException(image + ": header: " + width + " x " + height + " pixels are more than "
+                        + "the " + size + " bytes of the file can hold");
+            }
             return;
         }
         javax.imageio.ImageTypeSpecifier type = reader.getRawImageType(0);
         int bits = type == null ? 1 : Math.max(1, type.getColorModel().getPixelSize());
         long raw = height * (1 + (width * bits + 7) / 8);
-        long size = Files.size(image);
         if (size * 1032 < raw) {
             throw new MapFormatException(image + ": header: " + width + " x " + height + " pixels need " + raw
                     + " bytes of image data, more than the " + size + " bytes of the file can hold compressed");

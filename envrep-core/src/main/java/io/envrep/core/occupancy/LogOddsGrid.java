@@ -258,6 +258,8 @@ public final class LogOddsGrid {
      * @throws IllegalArgumentException if clearRange is negative or not finite, or the sensor or a beam's end lies
      *                                  beyond {@link #MAX_COORDINATE} cells of the grid's origin (nothing
      *                                  is updated; a growing grid may have grown)
+     * @throws IllegalStateException    if a growing grid would need more cells than an array or the heap left
+     *                                  holds (nothing is updated)
      */
     public int insert(LaserScan scan, double clearRange, RayTracer.Traversal traversal) {
         Objects.requireNonNull(scan, "scan");
@@ -844,6 +846,14 @@ public final class LogOddsGrid {
         if (rows * cols > GridGeometry.MAX_CELLS || rows > Integer.MAX_VALUE || cols > Integer.MAX_VALUE) {
             throw new IllegalStateException("a growing grid would need " + rows + " x " + cols + " cells at "
                     + res + " m to hold the scans, more than " + GridGeometry.MAX_CELLS);
+        }
+        // the new floats beside the old ones must fit the heap that is left, or the allocation fails
+        Runtime runtime = Runtime.getRuntime();
+        long free = runtime.maxMemory() - (runtime.totalMemory() - runtime.freeMemory());
+        if (4 * rows * cols > free) {
+            throw new IllegalStateException("a growing grid would need " + rows + " x " + cols + " cells at "
+                    + res + " m to hold the scans, " + 4 * rows * cols / (1 << 20) + " MiB, more than the "
+                    + free / (1 << 20) + " MiB of heap left; use a coarser resolution, a preset grid, or more heap");
         }
         GridGeometry grown = new GridGeometry((int) rows, (int) cols, res, new Pose2D(
                 geometry.origin().x() + newC0 * res, geometry.origin().y() + newR0 * res, 0.0));

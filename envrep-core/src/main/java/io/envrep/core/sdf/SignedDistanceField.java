@@ -344,6 +344,11 @@ public final class SignedDistanceField {
         for (int i = 1; i < polyline.size(); i++) {
             WorldPoint a = polyline.get(i - 1);
             WorldPoint b = polyline.get(i);
+            if (min == Double.NEGATIVE_INFINITY || geometry.worldToCell(b).isEmpty()) {
+                // a part leaves the grid (the grid is convex, so a segment inside it has both ends inside): no need
+                // to sample a segment that may be far longer than the grid
+                return Double.NEGATIVE_INFINITY;
+            }
             double length = Math.hypot(b.x() - a.x(), b.y() - a.y());
             int steps = (int) Math.ceil(length / h);
             for (int k = 1; k <= steps; k++) {

@@ -78,6 +78,11 @@ class CarmenLogTest {
         Files.writeString(log, "  FLASER\t2 1.0\tx 0 0 0 0 0 0 0 h 0\n");
         e = assertThrows(MapFormatException.class, () -> CarmenLog.read(log, 50, (s, l) -> { }));
         assertEquals(log + ": line 1, field 4: 'x' is not a finite number", e.getMessage());
+        // a gzip that stops after its magic bytes is bad data naming the file, not an EOFException
+        Path gz = log.resolveSibling("cut.log.gz");
+        Files.write(gz, new byte[] {0x1f, (byte) 0x8b});
+        e = assertThrows(MapFormatException.class, () -> CarmenLog.read(gz, 50, (s, l) -> { }));
+        assertTrue(e.getMessage().startsWith(gz + ": corrupt or truncated compressed log: "), e.getMessage());
         // a log without line breaks is refused at the line limit, not read whole into memory
         Files.write(log, ("ODOM " + "9".repeat(CarmenLog.MAX_LINE_CHARS)).getBytes(StandardCharsets.US_ASCII));
         e = assertThrows(MapFormatException.class, () -> CarmenLog.read(log, 50, (s, l) -> { }));

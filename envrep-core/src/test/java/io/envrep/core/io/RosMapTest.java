@@ -403,6 +403,49 @@ class RosMapTest {
                 + "more than the " + png.length + " bytes of the file can hold compressed", e.getMessage());
     }
 
+    /**
+     * Malformed images on which the JDK's decoders throw index, negative-size, null-pointer or end-of-file
+     * exceptions are refused as one MapFormatException naming the file; a tiny GIF claiming 20000 x 20000 pixels
+     * is refused before decoding.
+     */
+    @ParameterizedTest
+    @CsvSource({"crash-1.png", "crash-2.bmp", "crash-3.bmp", "crash-4.bmp", "crash-5.bmp", "crash-6.tiff",
+        "crash-7.tiff", "crash-8.tiff", "crash-9.tiff", "crash-10.tiff"})
+    void read_malformedImage_isOneMapFormatException(String name) throws IOException {
+        Path image = dir.resolve(name);
+        Files.copy(Path.of("src/test/resources/malformed-images").resolve(name), image);
+        Files.writeString(dir.resolve("m.yaml"), "image: " + name + "\nresolution: 1\norigin: [0, 0, 0]\nnegate: 0\n"
+                + "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+        MapFormatException e = assertThrows(MapFormatException.class, () -> RosMap.read(dir.resolve("m.yaml")));
+        assertTrue(e.getMessage().startsWith(image + ": "), e.getMessage());
+    }
+
+    @Test
+    void read_gifClaimingMorePixelsThanItsData_isRefusedBeforeDecoding() throws IOException {
+        BufferedImage one = new BufferedImage(1, 1, BufferedImage.TYPE_BYTE_INDEXED);
+        java.io.ByteArrayOutputStream bytes = new java.io.ByteArrayOutputStream();
+        ImageIO.write(one, "gif", bytes);
+        byte[] gif = bytes.toByteArray();
+        // the logical screen (bytes 6-9) and the image descriptor's size (after the 0x2C separator), little-endian
+        java.nio.ByteBuffer b = java.nio.ByteBuffer.wrap(gif).order(java.nio.ByteOrder.LITTLE_ENDIAN);
+        b.putShort(6, (short) 20000);
+        b.putShort(8, (short) 20000);
+        for (int i = 13; i < gif.length - 9; i++) {
+            if (gif[i] == 0x2C) {
+                b.putShort(i + 5, (short) 20000);
+                b.putShort(i + 7, (short) 20000);
+                break;
+            }
+        }
+        Files.write(dir.resolve("claim.gif"), gif);
+        Files.writeString(dir.resolve("g.yaml"), "image: claim.gif\nresolution: 1\norigin: [0, 0, 0]\nnegate: 0\n"
+                + "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+        MapFormatException e = assertThrows(MapFormatException.class, () -> RosMap.read(dir.resolve("g.yaml"),
+                new RosMap.ReadOptions(RosMap.ThresholdRule.NAV2, new ReadLimits(1_000_000_000))));
+        assertTrue(e.getMessage().startsWith(dir.resolve("claim.gif") + ": header: 20000 x 20000 pixels are more than "
+                + "the "), e.getMessage());
+    }
+
     @Test
     void read_yamlNotUtf8_isRefusedInOneLine() throws IOException {
         writePgm(dir.resolve("m.pgm"), new byte[] {0}, 1, 1);

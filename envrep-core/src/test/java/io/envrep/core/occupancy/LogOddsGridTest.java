@@ -265,6 +265,18 @@ class LogOddsGridTest {
         assertTrue(huge.getMessage().startsWith("a margin of 2000000000 cells makes "), huge.getMessage());
     }
 
+    /** A growing grid that would need more heap than is left says so, instead of running out of memory. */
+    @Test
+    void growing_beyondTheHeap_isRefused() {
+        LogOddsGrid g = LogOddsGrid.growing(0.05, SensorModel.OCTOMAP);
+        long cells = (long) Math.pow(Runtime.getRuntime().maxMemory() / 4.0, 0.5) + 2000;
+        float range = (float) (cells * 0.05);
+        // two beams at right angles, ending range m along x and y: a square of about cells^2 cells, > the heap
+        IllegalStateException e = assertThrows(IllegalStateException.class, () -> g.insert(new LaserScan(Pose2D.ORIGIN,
+                0, Math.PI / 2, new float[] {range, range}, 2 * range), 0, RayTracer.Traversal.EXACT));
+        assertTrue(e.getMessage().contains("of heap left") || e.getMessage().contains("more than 2"), e.getMessage());
+    }
+
     @Test
     void badInput_isRefused() {
         assertThrows(IllegalArgumentException.class, () -> new SensorModel(0.4, 0.4, 0.1, 0.9));

@@ -85,6 +85,18 @@ class WorldQueriesTest {
         assertTrue(accepted > 20 && rejected > 20, accepted + " accepted, " + rejected + " rejected");
     }
 
+    /** A polyline that leaves the grid is -Infinity at once, however long its segment (it sampled 2^31 points). */
+    @Test
+    void clearanceAlong_leavingTheGrid_isMinusInfinity() {
+        SignedDistanceField sdf = SignedDistanceField.compute(io.envrep.core.grid.OccupancyGrid.builder(
+                GridGeometry.of(20, 20, 0.05)).set(10, 10, io.envrep.core.grid.CellState.OCCUPIED).build());
+        assertEquals(Double.NEGATIVE_INFINITY, sdf.clearanceAlong(List.of(new WorldPoint(0.5, 0.5),
+                new WorldPoint(1e9, 0.5))));
+        assertEquals(Double.NEGATIVE_INFINITY, sdf.clearanceAlong(List.of(new WorldPoint(-1e9, 0.5),
+                new WorldPoint(0.5, 0.5))));
+        assertTrue(Double.isFinite(sdf.clearanceAlong(List.of(new WorldPoint(0.1, 0.1), new WorldPoint(0.9, 0.9)))));
+    }
+
     @Test
     void clearanceLowerBound_isBelowTrueClearanceAndWithinOneCellDiagonal() {
         Random random = new Random(7L);

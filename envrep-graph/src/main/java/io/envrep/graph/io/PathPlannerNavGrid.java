@@ -132,11 +132,14 @@ public final class PathPlannerNavGrid {
             }
         }
         // whole nodes, with 1e-9 of a node of slack so that 0.9 m at 0.3 m is 3 nodes, not 4
-        long rows = (long) Math.ceil(fieldY / nodeSize - 1e-9);
-        long cols = (long) Math.ceil(fieldX / nodeSize - 1e-9);
-        if (rows * cols > 100_000_000L) {
-            throw new IllegalArgumentException("a navigation grid of " + rows + " x " + cols + " nodes is too large "
-                    + "(at most 10^8); use a larger node size");
+        double rowsExact = Math.ceil(fieldY / nodeSize - 1e-9);
+        double colsExact = Math.ceil(fieldX / nodeSize - 1e-9);
+        long rows = (long) Math.max(1, rowsExact);
+        long cols = (long) Math.max(1, colsExact);
+        // (in doubles: the counts of a huge field overflow a long's product)
+        if (rowsExact * colsExact > 100_000_000.0) {
+            throw new IllegalArgumentException("a navigation grid of " + rowsExact + " x " + colsExact + " nodes is too "
+                    + "large (at most 10^8); use a larger node size");
         }
         return new long[] {rows, cols};
     }

@@ -422,7 +422,8 @@ public final class HybridPlanner {
         if (free[row * cols + col] == 0) {
             return new Endpoint(row * cols + col, p.x(), p.y(), 0);
         }
-        int reach = (int) Math.ceil(options.repairMeters() / res) + 1;
+        // (rings beyond the grid's size hold no cells: a repair distance far larger than the map ends there)
+        int reach = (int) Math.min(Math.ceil(options.repairMeters() / res) + 1, Math.max(geo.rows(), geo.cols()));
         double best = Double.POSITIVE_INFINITY;
         int bestCell = -1;
         for (int k = 1; k <= reach && (k - 0.5) * res <= Math.min(best, options.repairMeters()); k++) {

@@ -135,6 +135,13 @@ class HybridPlannerTest {
                 () -> planner.plan(new WorldPoint(1.9, 1.9), new WorldPoint(5, 1))).getMessage());
         assertThrows(IllegalArgumentException.class, () -> planner.plan(new WorldPoint(Double.NaN, 1),
                 new WorldPoint(1, 1)));
+        // a repair distance far beyond the map, with no free cell at all: refused after the map's own rings (it
+        // scanned every ring out to the distance: 34 s for 100 m at 0.05 m)
+        HybridPlanner blocked = HybridPlanner.of(grid, TopologicalMap.undirected().build(),
+                new HybridPlanner.Options(10, 100_000));
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> blocked.plan(
+                new WorldPoint(0.775, 0.775), new WorldPoint(1.9, 1.9)));
+        assertTrue(e.getMessage().contains("no free cell is within 100000.0 m"), e.getMessage());
     }
 
     /**
