@@ -397,9 +397,23 @@ public final class VoronoiRoadmap {
             return path;
         }
 
-        /** Splits a loop (both ends at place k) at its middle cell into two connections through a new place. */
+        /**
+         * Splits a loop (both ends at place k) into two connections through a new place at the run cell nearest its
+         * middle: not at a cell of a cluster (the loop's cells begin with a path through cluster k, and taking one
+         * of those out of k would cut the paths through k that later loops are traced along).
+         */
         private void splitLoop(int k, int[] cells, List<Edge> edges) {
             int mid = cells.length / 2;
+            for (int off = 0; off < cells.length; off++) {
+                if (mid + off < cells.length - 1 && cluster[cells[mid + off]] < 0) {
+                    mid += off;
+                    break;
+                }
+                if (mid - off > 0 && cluster[cells[mid - off]] < 0) {
+                    mid -= off;
+                    break;
+                }
+            }
             int m = newCluster(cells[mid], false);
             edges.add(edge(k, m, Arrays.copyOfRange(cells, 0, mid + 1)));
             edges.add(edge(m, k, Arrays.copyOfRange(cells, mid, cells.length)));

@@ -31,6 +31,39 @@ class VoronoiRoadmapTest {
         return b;
     }
 
+    /**
+     * Small random maps all build (a loop split at a cell of its cluster cut the cluster apart, and a later loop's
+     * path through it failed: 764 of 60 000 such builds threw before), and every connection runs through free cells.
+     */
+    @Test
+    void smallRandomMaps_allBuild() {
+        java.util.Random random = new java.util.Random(1L);
+        int connections = 0;
+        for (int t = 0; t < 2000; t++) {
+            int rows = 3 + random.nextInt(12);
+            int cols = 3 + random.nextInt(12);
+            OccupancyGrid.Builder b = OccupancyGrid.builder(GridGeometry.of(rows, cols, 0.05));
+            int k = random.nextInt(rows * cols / 3 + 1);
+            for (int i = 0; i < k; i++) {
+                b.set(random.nextInt(rows), random.nextInt(cols), random.nextInt(5) == 0 ? CellState.UNKNOWN
+                        : CellState.OCCUPIED);
+            }
+            OccupancyGrid grid = b.build();
+            for (double radius : new double[] {0, 0.01, 0.05}) {
+                VoronoiRoadmap roadmap = VoronoiRoadmap.build(grid, VoronoiRoadmap.Options.ofRadius(radius));
+                for (io.envrep.graph.topology.Connection c : roadmap.map().graph().edgeSet()) {
+                    connections++;
+                    for (io.envrep.core.grid.WorldPoint w : c.polyline()) {
+                        var cell = grid.geometry().worldToCell(w).orElseThrow();
+                        assertEquals(CellState.FREE, roadmap.freeSpace().state(cell.row(), cell.col()),
+                                "map " + t + ", radius " + radius + ": " + w);
+                    }
+                }
+            }
+        }
+        assertTrue(connections > 1000, "connections " + connections);
+    }
+
     @Test
     void plusShapedCorridors_giveOneJunctionAndFourDeadEnds() {
         OccupancyGrid.Builder b = OccupancyGrid.builder(GridGeometry.of(81, 81, RES)).fill(CellState.OCCUPIED);
