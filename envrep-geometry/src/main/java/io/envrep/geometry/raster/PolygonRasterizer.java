@@ -161,6 +161,12 @@ public final class PolygonRasterizer {
                 double y0 = (xy[i + 1] - oy) / res;
                 double x1 = (xy[i + 2] - ox) / res;
                 double y1 = (xy[i + 3] - oy) / res;
+                if (Math.max(x0, x1) < -1 || Math.min(x0, x1) > cols + 1 || Math.max(y0, y1) < -1
+                        || Math.min(y0, y1) > rows + 1) {
+                    // wholly beyond the grid (by more than a cell, so beyond the edge slabs too): no cell of it to
+                    // mark, and its traversal could be long (an edge a thousand kilometres off)
+                    continue;
+                }
                 Coordinate a = new Coordinate(x0, y0);
                 Coordinate b = new Coordinate(x1, y1);
                 RayTracer.traverse(x0, y0, x1, y1, RayTracer.Traversal.EXACT, (row, col) -> {

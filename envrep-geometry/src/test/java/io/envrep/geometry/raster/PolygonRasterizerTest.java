@@ -232,6 +232,16 @@ class PolygonRasterizerTest {
         assertTrue(box.isOccupied(2, 2) && box.isOccupied(3, 3) && !box.isOccupied(4, 4) && !box.isOccupied(1, 1));
     }
 
+    /** A polygon far larger than the grid fills it at once: its edges, wholly outside, are not traversed. */
+    @Test
+    void any_polygonFarLargerThanTheGrid_fillsIt() {
+        OccupancyGrid huge = PolygonRasterizer.of(new PolygonRasterizer.Options(RasterRule.ANY,
+                CenterArithmetic.STANDARD)).apply(F.createPolygon(new Coordinate[] {new Coordinate(-1e8, -1e8),
+                    new Coordinate(1e8, -1e8), new Coordinate(1e8, 1e8), new Coordinate(-1e8, 1e8),
+                    new Coordinate(-1e8, -1e8)}), GridGeometry.of(20, 20, 0.05));
+        assertEquals(400, huge.count(CellState.OCCUPIED));
+    }
+
     @Test
     void any_marksTheCellsALinePassesThrough() {
         GridGeometry g = GridGeometry.of(10, 10, 1.0);
