@@ -377,16 +377,20 @@ class RosMapTest {
         assertTrue(e.getMessage().contains(message), e.getMessage());
     }
 
+    /** A 1 x 1 image of a type, encoded by ImageIO. */
+    private static byte[] onePixel(int imageType, String format) throws IOException {
+        java.io.ByteArrayOutputStream bytes = new java.io.ByteArrayOutputStream();
+        ImageIO.write(new BufferedImage(1, 1, imageType), format, bytes);
+        return bytes.toByteArray();
+    }
+
     /**
      * A PNG whose header claims 28000 x 28000 pixels over a few bytes of data is refused before the decoder
      * allocates 784 MB; the same header over data that could hold it would pass this check.
      */
     @Test
     void read_pngClaimingMorePixelsThanItsDataHold_isRefusedBeforeDecoding() throws IOException {
-        BufferedImage one = new BufferedImage(1, 1, BufferedImage.TYPE_BYTE_GRAY);
-        java.io.ByteArrayOutputStream bytes = new java.io.ByteArrayOutputStream();
-        ImageIO.write(one, "png", bytes);
-        byte[] png = bytes.toByteArray();
+        byte[] png = onePixel(BufferedImage.TYPE_BYTE_GRAY, "png");
         // IHDR: length at 8, type at 12, width and height at 16 and 20, CRC of type and data at 29
         java.nio.ByteBuffer b = java.nio.ByteBuffer.wrap(png);
         b.putInt(16, 28000);
@@ -422,10 +426,7 @@ class RosMapTest {
 
     @Test
     void read_gifClaimingMorePixelsThanItsData_isRefusedBeforeDecoding() throws IOException {
-        BufferedImage one = new BufferedImage(1, 1, BufferedImage.TYPE_BYTE_INDEXED);
-        java.io.ByteArrayOutputStream bytes = new java.io.ByteArrayOutputStream();
-        ImageIO.write(one, "gif", bytes);
-        byte[] gif = bytes.toByteArray();
+        byte[] gif = onePixel(BufferedImage.TYPE_BYTE_INDEXED, "gif");
         // the logical screen (bytes 6-9) and the image descriptor's size (after the 0x2C separator), little-endian
         java.nio.ByteBuffer b = java.nio.ByteBuffer.wrap(gif).order(java.nio.ByteOrder.LITTLE_ENDIAN);
         b.putShort(6, (short) 20000);
