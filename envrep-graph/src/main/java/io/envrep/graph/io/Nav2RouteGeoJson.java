@@ -195,9 +195,10 @@ public final class Nav2RouteGeoJson {
         List<WorldPoint> points = new ArrayList<>();
         for (JsonNode line : lines) {
             for (JsonNode q : line) {
-                if (!q.isArray() || q.size() < 2 || !q.get(0).isNumber() || !q.get(1).isNumber()) {
+                if (!q.isArray() || q.size() < 2 || !q.get(0).isNumber() || !q.get(1).isNumber()
+                        || !Double.isFinite(q.get(0).asDouble()) || !Double.isFinite(q.get(1).asDouble())) {
                     throw new IllegalArgumentException(source + ": feature " + feature
-                            + ": line coordinates must be [x, y] pairs, got " + q);
+                            + ": line coordinates must be [x, y] pairs of finite numbers, got " + q);
                 }
                 points.add(new WorldPoint(q.get(0).asDouble(), q.get(1).asDouble()));
             }

@@ -100,6 +100,14 @@ class Nav2RouteGeoJsonTest {
         IllegalArgumentException cut = assertThrows(IllegalArgumentException.class, () -> Nav2RouteGeoJson.read(
                 new StringReader("{\"features\": [\n"), "g.geojson"));
         assertTrue(cut.getMessage().endsWith("(start marker at (line 1, column 14))"), cut.getMessage());
+        IllegalArgumentException infinite = assertThrows(IllegalArgumentException.class, () -> Nav2RouteGeoJson.read(
+                new StringReader("{\"features\": [{\"type\": \"Feature\", \"geometry\": {\"type\": \"Point\", "
+                        + "\"coordinates\": [0, 0]}, \"properties\": {\"id\": 1}}, {\"type\": \"Feature\", "
+                        + "\"geometry\": {\"type\": \"Point\", \"coordinates\": [1, 0]}, \"properties\": {\"id\": 2}}, "
+                        + "{\"type\": \"Feature\", \"geometry\": {\"type\": \"LineString\", \"coordinates\": "
+                        + "[[0, 0], [1e400, 0]]}, \"properties\": {\"startid\": 1, \"endid\": 2}}]}"), "g.geojson"));
+        assertTrue(infinite.getMessage().startsWith("g.geojson: feature 2: line coordinates must be [x, y] pairs of "
+                + "finite numbers"), infinite.getMessage());
         IllegalArgumentException after = assertThrows(IllegalArgumentException.class, () -> Nav2RouteGeoJson.read(
                 new StringReader(GRAPH + " {}"), "g.geojson"));
         assertTrue(after.getMessage().startsWith("g.geojson: malformed JSON at line "), after.getMessage());
