@@ -550,13 +550,17 @@ public final class RosMap {
 
     /**
      * Refuses an image whose header claims more pixels than its data could hold, before the decoder allocates them:
-     * for PNG, deflate expands a byte into at most 1032, and a row holds a filter byte and its samples; for the other
-     * formats ImageIO reads (GIF, BMP, JPEG, WBMP), no byte of the file stands for more than 4096 pixels (LZW codes
-     * of at most 12 bits name strings of at most 4096 pixels; BMP's run lengths and JPEG's blocks stay far below).
+     * for PNG, deflate expands a byte into at most 1032, and a row holds a filter byte and its samples; for GIF,
+     * JPEG and WBMP, no byte of the file stands for more than 4096 pixels (LZW codes of at most 12 bits name strings
+     * of at most 4096 pixels; a baseline JPEG block of 64 pixels takes at least two bits; WBMP stores a bit a
+     * pixel). BMP is not checked: its run-length codes may end the bitmap early or skip any number of pixels.
      */
     private static void requireDataForSize(Path image, ImageReader reader, long width, long height)
             throws IOException {
         long size = Files.size(image);
+        if ("bmp".equalsIgnoreCase(reader.getFormatName())) {
+            return;
+        }
         if (!"png".equalsIgnoreCase(reader.getFormatName())) {
             if (size * 4096 < width * height) {
                 throw new MapFormatException(image + ": header: " + width + " x " + height + " pixels are more than "

@@ -847,13 +847,14 @@ public final class LogOddsGrid {
             throw new IllegalStateException("a growing grid would need " + rows + " x " + cols + " cells at "
                     + res + " m to hold the scans, more than " + GridGeometry.MAX_CELLS);
         }
-        // the new floats beside the old ones must fit the heap that is left, or the allocation fails
-        Runtime runtime = Runtime.getRuntime();
-        long free = runtime.maxMemory() - (runtime.totalMemory() - runtime.freeMemory());
-        if (4 * rows * cols > free) {
+        // the new floats beside the old ones must fit the heap, or the allocation fails (the heap's maximum less
+        // the old grid: what else is in use may be garbage, so is not counted)
+        long room = Runtime.getRuntime().maxMemory() - 4L * logOdds.length;
+        if (4 * rows * cols > room) {
             throw new IllegalStateException("a growing grid would need " + rows + " x " + cols + " cells at "
                     + res + " m to hold the scans, " + 4 * rows * cols / (1 << 20) + " MiB, more than the "
-                    + free / (1 << 20) + " MiB of heap left; use a coarser resolution, a preset grid, or more heap");
+                    + room / (1 << 20) + " MiB of heap left beside it; use a coarser resolution, a preset grid, or "
+                    + "more heap");
         }
         GridGeometry grown = new GridGeometry((int) rows, (int) cols, res, new Pose2D(
                 geometry.origin().x() + newC0 * res, geometry.origin().y() + newR0 * res, 0.0));

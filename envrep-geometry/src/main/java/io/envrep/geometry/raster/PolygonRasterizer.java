@@ -143,8 +143,8 @@ public final class PolygonRasterizer {
         // the cells the boundaries (and lines) pass through, by the exact traversal in grid units; for ANY, of a
         // polygon's boundary only the cells whose open square it enters (then polygon interior lies in it too), so
         // that an edge along a cell edge marks the cells on its inner side alone
+        boolean any = options.rule() == RasterRule.ANY;
         boolean[] boundary = new boolean[codes.length];
-        boolean[] any = options.rule() == RasterRule.ANY ? new boolean[codes.length] : null;
         int ringCount = outlines.size();
         Coordinate[] cell = {new Coordinate(), new Coordinate(), new Coordinate(), new Coordinate()};
         for (LineString line : lines) {
@@ -170,28 +170,26 @@ public final class PolygonRasterizer {
                 Coordinate a = new Coordinate(x0, y0);
                 Coordinate b = new Coordinate(x1, y1);
                 RayTracer.traverse(x0, y0, x1, y1, RayTracer.Traversal.EXACT, (row, col) -> {
-                    if (g.contains(row, col)) {
+                    if (g.contains(row, col) && (!any || !ring || entersCell(x0, y0, x1, y1, row, col, a, b, cell))) {
                         boundary[row * cols + col] = true;
-                        if (any != null && (!ring || entersCell(x0, y0, x1, y1, row, col, a, b, cell))) {
-                            any[row * cols + col] = true;
-                        }
                     }
                     return true;
                 });
-                if (any != null && !ring) {
+                if (any && !ring) {
                     // the grid's outer edges are closed: points of a line on them (or within EDGE_SLACK outside)
                     // are in the edge cells, so that a wall along the map's right or top edge is not lost to the
                     // half-open cells
-                    markEdge(x0, y0, x1, y1, -EDGE_SLACK, 0, rows, r -> any[r * cols] = true);
-                    markEdge(x0, y0, x1, y1, cols, cols + EDGE_SLACK, rows, r -> any[r * cols + cols - 1] = true);
-                    markEdge(y0, x0, y1, x1, -EDGE_SLACK, 0, cols, c -> any[c] = true);
-                    markEdge(y0, x0, y1, x1, rows, rows + EDGE_SLACK, cols, c -> any[(rows - 1) * cols + c] = true);
+                    markEdge(x0, y0, x1, y1, -EDGE_SLACK, 0, rows, r -> boundary[r * cols] = true);
+                    markEdge(x0, y0, x1, y1, cols, cols + EDGE_SLACK, rows, r -> boundary[r * cols + cols - 1] = true);
+                    markEdge(y0, x0, y1, x1, -EDGE_SLACK, 0, cols, c -> boundary[c] = true);
+                    markEdge(y0, x0, y1, x1, rows, rows + EDGE_SLACK, cols,
+                            c -> boundary[(rows - 1) * cols + c] = true);
                 }
             }
         }
-        if (any != null) {
+        if (any) {
             for (int i = 0; i < codes.length; i++) {
-                if (any[i]) {
+                if (boundary[i]) {
                     codes[i] = occupied;
                 }
             }
